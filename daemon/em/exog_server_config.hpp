@@ -1,0 +1,27 @@
+#pragma once
+// Settings of the exogenous-event port (PROTOCOL.md §2). The defaults let a
+// script push tens of thousands of events quickly while one misbehaving peer
+// cannot take more than bounded memory and its own connection.
+#include <chrono>
+#include <cstddef>
+#include <string>
+
+namespace indigologd::em {
+
+struct ExogServerConfig {
+    std::string address = "127.0.0.1";  // loopback only unless told otherwise
+    unsigned short port = 0;            // 0: any free port (see ExogServer::port())
+    std::size_t max_line_bytes = 64 * 1024;  // longer: error reply, connection closed
+    std::size_t max_connections = 64;        // more: error reply, connection closed
+    double lines_per_second = 100000;        // per connection, on average (<= 0: no limit)
+    double line_burst = 100000;              // per connection, at once
+    // Replies queued for a peer that does not read them; beyond this the
+    // connection stops reading until the peer catches up.
+    std::size_t max_pending_reply_bytes = 1024 * 1024;
+    // After the last reply of a connection closed for a limit, how long its
+    // remaining input is read and dropped, so that the reply is not lost to
+    // a TCP reset.
+    std::chrono::milliseconds linger{2000};
+};
+
+}  // namespace indigologd::em
