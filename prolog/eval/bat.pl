@@ -1,0 +1,662 @@
+:- module(bat,
+          [ eval/3,                   % +Cond, +H, ?Bool
+            initializeDB/0,
+            finalizeDB/0,
+            handle_sensing/4,         % +A, +H, +S, -H1
+            sensing/2,                % +A, -Outcomes
+            sensed/3,                 % +A, -S, +H
+            domain/2,                 % ?V, +D
+            getdomain/2,              % +D, -L
+            calc_arg/3,               % +A, -A1, +H
+            before/2,                 % +H1, +H2
+            assume/4,                 % +F, +V, +H, -H1
+            system_action/1,          % ?A
+            must_roll/1,              % +H
+            can_roll/1,               % +H
+            roll_db/2,                % +H, -H1
+            debug_snapshot/2,         % +H, -Pairs
+            set_roll_policy/1,        % +Policy
+            roll_policy/1,            % -roll(L,M,N) or off
+            has_val/3                 % ?F, ?V, +H
+          ]).
+/** <module> Basic action theories: regression and progression
+
+The projector of DOMAINS.md §1. The domain lives in module `user`
+(prim_fluent/fun_fluent/rel_fluent, initially/2, causes_val/4,
+causes_true/3, causes_false/3, senses/2, senses/5, forget/2, cache/1,
+proc/2, roll_parameters/3); any of them may be absent.
+
+A fluent's value at a history is found by regression: walk the history,
+most recent action first, to the first action that determines the fluent;
+past the end of the history, the value is that of the *current database*:
+the initial situation progressed through every action rolled forward so
+far. Rolling (roll_db/2) keeps the history bounded, so a step costs the
+same at the 100th and the 100 000th action. What rolled actions leave
+behind that conditions still need (which actions were executed, the last
+sensing outcome of each sensing action, the last action) is kept in the
+database too, so rolling never changes what a program does.
+*/
+
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(error)).
+
+:- dynamic
+    db_val/2,             % Fluent, Value: progressed value ('$unknown' if forgotten)
+    db_executed/1,        % an action rolled past
+    db_sensed/2,          % Action, Outcome: last outcome of a rolled sensing action
+    db_last/1,            % the most recent action rolled past
+    cached_val/4,         % Fluent, Length, History, Value
+    policy/1,             % explicit roll policy (set_roll_policy/1)
+    fluent_key/2,         % Name, Arity of declared fluents (from clause heads)
+    any_fluent_key/0,     % some declaration has a variable head: test every term
+    initialized/0.
+
+%!  default_roll_policy(-Policy) is det.
+%
+%   The policy used when the domain gives no roll_parameters/3 and none
+%   was set: roll(10, 20, 1). The database may roll forward once the
+%   history is longer than 10 actions (idle time, `wait`), must once it is
+%   longer than 20, and keeps the last action. Regression then walks at
+%   most 21 actions per fluent, whatever the length of the run.
+default_roll_policy(roll(10, 20, 1)).
+
+                 /*******************************
+                 *        INITIALIZATION        *
+                 *******************************/
+
+%!  initializeDB is det.
+%
+%   Reset the database to the domain's initial situation: forget every
+%   progressed value, the rolled-past actions and outcomes, and the cache.
+%   Also records which fluent names the domain declares, so conditions
+%   are scanned quickly.
+initializeDB :-
+    retractall(db_val(_, _)),
+    retractall(db_executed(_)),
+    retractall(db_sensed(_, _)),
+    retractall(db_last(_)),
+    retractall(cached_val(_, _, _, _)),
+    index_fluents,
+    retractall(initialized),
+    assertz(initialized).
+
+%!  finalizeDB is det.
+%
+%   Release the database built by initializeDB/0 and roll_db/2.
+finalizeDB :-
+    initializeDB,
+    retractall(initialized).
+
+ensure_initialized :-
+    initialized,
+    !.
+ensure_initialized :-
+    initializeDB.
+
+index_fluents :-
+    retractall(fluent_key(_, _)),
+    retractall(any_fluent_key),
+    forall(fluent_decl_head(F), index_fluent(F)).
+
+fluent_decl_head(F) :-
+    member(Decl, [prim_fluent, fun_fluent, rel_fluent]),
+    current_predicate(user:Decl/1),
+    Head =.. [Decl, F],
+    clause(user:Head, _).
+
+index_fluent(F) :-
+    var(F),
+    !,
+    ( any_fluent_key -> true ; assertz(any_fluent_key) ).
+index_fluent(F) :-
+    functor(F, N, A),
+    ( fluent_key(N, A) -> true ; assertz(fluent_key(N, A)) ).
+
+                 /*******************************
+                 *          CONDITIONS          *
+                 *******************************/
+
+%!  eval(+Cond, +H, ?Bool) is nondet.
+%
+%   Cond has truth value Bool (`true` or `false`) at history H. Cond is a
+%   condition of DOMAINS.md §1: connectives, some/all, kwhether/know,
+%   interrupts_running, haveExecuted/1, proc abbreviations, relational
+%   fluents, or any Prolog goal with fluents as subterms. `true` may bind
+%   variables of Cond (one solution per binding).
+eval(C, H, B) :-
+    ensure_initialized,
+    (   B == true
+    ->  holds(C, H)
+    ;   B == false
+    ->  \+ holds(C, H)
+    ;   var(B)
+    ->  ( holds(C, H) -> B = true ; B = false )
+    ;   must_be(boolean, B)
+    ).
+
+holds(C, _) :-
+    var(C),
+    !,
+    instantiation_error(C).
+holds(true, _) :- !.
+holds(false, _) :- !, fail.
+holds(and(C1, C2), H) :- !, holds(C1, H), holds(C2, H).
+holds((C1, C2), H) :- !, holds(C1, H), holds(C2, H).
+holds(or(C1, C2), H) :- !, ( holds(C1, H) ; holds(C2, H) ).
+holds((C1 ; C2), H) :- !, ( holds(C1, H) ; holds(C2, H) ).
+holds(neg(C), H) :- !, \+ holds(C, H).
+holds(\+ C, H) :- !, \+ holds(C, H).
+holds(impl(C1, C2), H) :- !, holds(or(neg(C1), C2), H).
+holds(equiv(C1, C2), H) :- !, holds(and(impl(C1, C2), impl(C2, C1)), H).
+holds(some(V, D, C), H) :- !, holds(some((V, D), C), H).
+holds(some(VD, C), H) :- !, some_in(VD, C, H).
+holds(all(V, D, C), H) :- !, holds(all((V, D), C), H).
+holds(all(VD, C), H) :- !, \+ holds(some(VD, neg(C)), H).
+holds(kwhether(C), H) :- !, known(C, H).
+holds(know(C), H) :- !, known(C, H), holds(C, H).
+holds(interrupts_running, H) :- !, \+ last_action(H, stop_interrupts).
+holds(haveExecuted(A), H) :- !, executed(A, H).
+holds(C, H) :- holds_atomic(C, H).
+
+holds_atomic(C, H) :-
+    fluent(C),
+    !,
+    fluent_value(C, true, H).
+holds_atomic(C, H) :-
+    proc_abbreviation(C, Body),
+    !,
+    holds(Body, H).
+holds_atomic(C, H) :-
+    subf(C, G, H),
+    call(user:G).
+
+% some((V,D),C) or some([(V1,D1),...],C); plain names (no domain) are
+% left to the first goal that binds them.
+some_in([], C, H) :- !, holds(C, H).
+some_in([VD|VDs], C, H) :- !, some_one(VD, some_in(VDs, C), C1), holds_some(C1, H).
+some_in(VD, C, H) :- some_one(VD, C, C1), holds_some(C1, H).
+
+some_one((V, D), C, C1-X-D) :- !, subv(V, X, C, C1).
+some_one(V, C, C1-_-none) :- subv(V, _, C, C1).
+
+holds_some(some_in(VDs, C)-X-D, H) :- !, in_domain(X, D), some_in(VDs, C, H).
+holds_some(C-X-D, H) :- in_domain(X, D), holds(C, H).
+
+in_domain(_, none) :- !.
+in_domain(X, D) :- domain(X, D).
+
+proc_abbreviation(C, Body) :-
+    current_predicate(user:proc/2),
+    callable(C),
+    user:proc(C, Body),
+    !.
+
+last_action([A|_], A0) :- !, A == A0.
+last_action([], A) :- db_last(A0), A0 == A.
+
+executed(A, H) :-
+    ground(A),
+    !,
+    ( memberchk(A, H) -> true ; db_executed(A) -> true ).
+executed(A, H) :-
+    ( member(A, H) ; db_executed(A) ).
+
+% kwhether: every fluent of C has a known value at H.
+known(C, H) :-
+    fluent(C),
+    !,
+    has_val(C, V, H),
+    V \== '$unknown'.
+known(C, H) :-
+    term_fluents(C, Fs),
+    forall(member(F, Fs), known(F, H)).
+
+term_fluents(T, Fs) :-
+    phrase(fluents_in(T), Fs).
+
+fluents_in(T) --> { var(T) }, !.
+fluents_in(T) --> { fluent(T) }, !, [T].
+fluents_in(T) --> { compound(T), !, T =.. [_|Args] }, !, fluents_list(Args).
+fluents_in(_) --> [].
+
+fluents_list([]) --> [].
+fluents_list([T|Ts]) --> fluents_in(T), fluents_list(Ts).
+
+%!  subv(+Name, +X, +T, -T1) is det.
+%
+%   T1 is T with every occurrence of the atom Name replaced by X.
+subv(Name, X, T, X) :-
+    T == Name,
+    !.
+subv(_, _, T, T) :-
+    \+ compound(T),
+    !.
+subv(Name, X, T, T1) :-
+    compound_name_arguments(T, F, Args),
+    maplist(subv(Name, X), Args, Args1),
+    compound_name_arguments(T1, F, Args1).
+
+% subf(+T, -T1, +H): T1 is T with every fluent subterm replaced by its
+% value at H (innermost first: light(floor) is light(3) first).
+subf(T, T, _) :-
+    var(T),
+    !.
+subf(T, T, _) :-
+    number(T),
+    !.
+subf(T, V, H) :-
+    atom(T),
+    !,
+    ( fluent(T) -> fluent_value(T, V, H) ; V = T ).
+subf(T, T1, H) :-
+    compound(T),
+    !,
+    compound_name_arguments(T, F, Args),
+    maplist(subf_arg(H), Args, Args1),
+    compound_name_arguments(T2, F, Args1),
+    ( fluent(T2) -> fluent_value(T2, T1, H) ; T1 = T2 ).
+subf(T, T, _).
+
+subf_arg(H, T, T1) :-
+    subf(T, T1, H).
+
+% A ground fluent with no value at all is an error; an unknown one
+% (forgotten) makes the condition false.
+fluent_value(F, V, H) :-
+    ground(F),
+    !,
+    (   has_val(F, V0, H)
+    ->  V0 \== '$unknown',
+        V = V0
+    ;   existence_error(fluent_value, F)
+    ).
+fluent_value(F, V, H) :-
+    has_val(F, V, H),
+    V \== '$unknown'.
+
+fluent(T) :-
+    callable(T),
+    functor(T, N, A),
+    ( fluent_key(N, A) -> true ; any_fluent_key ),
+    \+ \+ declared_fluent(T).
+
+declared_fluent(T) :-
+    member(Decl, [fun_fluent, rel_fluent, prim_fluent]),
+    current_predicate(user:Decl/1),
+    G =.. [Decl, T],
+    call(user:G),
+    !.
+
+                 /*******************************
+                 *           VALUES             *
+                 *******************************/
+
+%!  has_val(?F, ?V, +H) is nondet.
+%
+%   Fluent F has value V at history H (`'$unknown'` once forgotten). A
+%   non-ground F is first instantiated by its declaration (one solution
+%   per fluent).
+has_val(F, V, H) :-
+    ground(F),
+    !,
+    ensure_initialized,
+    value(F, V, H).
+has_val(F, V, H) :-
+    ensure_initialized,
+    declared_instance(F),
+    value(F, V, H).
+
+declared_instance(F) :-
+    member(Decl, [fun_fluent, rel_fluent, prim_fluent]),
+    current_predicate(user:Decl/1),
+    G =.. [Decl, F],
+    call(user:G).
+
+value(F, V, H) :-
+    cached_fluent(F),
+    !,
+    length(H, N),
+    cached_value(F, V, N, H).
+value(F, V, H) :-
+    regress(H, F, V).
+
+% regress(+H, ?F, -V): walk H to the first action that determines F.
+regress([], F, V) :-
+    db_value(F, V).
+regress([A|H], F, V) :-
+    (   effect(A, F, V0, H)
+    ->  V = V0
+    ;   regress(H, F, V)
+    ).
+
+db_value(F, V) :-
+    db_val(F, V0),
+    !,
+    V = V0.
+db_value(F, V) :-
+    current_predicate(user:initially/2),
+    user:initially(F, V0),
+    !,
+    V = V0.
+
+cached_fluent(F) :-
+    current_predicate(user:cache/1),
+    user:cache(F),
+    !.
+
+% cached_value(+F, -V, +N, +H): like regress/3, but stops at a suffix of H
+% whose value is cached, and caches the value at H.
+cached_value(F, V, N, H) :-
+    cached_val(F, N, H0, V0),
+    H0 == H,
+    !,
+    V = V0.
+cached_value(F, V, N, H) :-
+    cached_step(H, N, F, V),
+    assertz(cached_val(F, N, H, V)).
+
+cached_step([], _, F, V) :-
+    db_value(F, V).
+cached_step([A|H], N, F, V) :-
+    (   effect(A, F, V0, H)
+    ->  V = V0
+    ;   N1 is N - 1,
+        cached_value(F, V, N1, H)
+    ).
+
+% effect(+A, ?F, -V, +H): A, done at H, sets F to V.
+effect(e(A, S), F, V, H) :-
+    !,
+    sensing_effect(A, S, F, V, H),
+    !.
+effect(sim(A), F, V, H) :-
+    !,
+    effect(A, F, V, H).
+effect(set(F), F, true, _) :- !.
+effect(unset(F), F, false, _) :- !.
+effect(A, F, V, H) :-
+    domain_effect(A, F, V, H),
+    !.
+
+% effect_any(+A, ?F, -V, +H): every effect of A (for progression).
+effect_any(e(A, S), F, V, H) :-
+    !,
+    sensing_effect(A, S, F, V, H).
+effect_any(sim(A), F, V, H) :-
+    !,
+    effect_any(A, F, V, H).
+effect_any(set(F), F, true, _) :- !.
+effect_any(unset(F), F, false, _) :- !.
+effect_any(A, F, V, H) :-
+    domain_effect(A, F, V, H).
+
+sensing_effect(A, S, F, S, _) :-
+    current_predicate(user:senses/2),
+    user:senses(A, F).
+sensing_effect(A, S, F, V, H) :-
+    current_predicate(user:senses/5),
+    user:senses(A, S, F, V, C),
+    holds(C, H).
+sensing_effect(F, V, F, V, _) :-        % assume/4
+    fluent(F).
+
+domain_effect(A, F, V, H) :-
+    current_predicate(user:causes_val/4),
+    user:causes_val(A, F, V, C),
+    holds(C, H).
+domain_effect(A, F, true, H) :-
+    current_predicate(user:causes_true/3),
+    user:causes_true(A, F, C),
+    holds(C, H).
+domain_effect(A, F, false, H) :-
+    current_predicate(user:causes_false/3),
+    user:causes_false(A, F, C),
+    holds(C, H).
+domain_effect(A, F, '$unknown', _) :-
+    current_predicate(user:forget/2),
+    user:forget(A, F).
+
+                 /*******************************
+                 *      SENSING AND ACTIONS     *
+                 *******************************/
+
+%!  handle_sensing(+A, +H, +S, -H1) is det.
+%
+%   H1 is H (which has A at its front) with the outcome S of sensing
+%   action A recorded: `[e(A,S)|H]`.
+handle_sensing(A, H, S, [e(A, S)|H]).
+
+%!  sensing(+A, -Outcomes) is semidet.
+%
+%   A is a sensing action of the domain (senses/2 or senses/5). Outcomes
+%   lists the outcomes senses/5 names, `[true,false]` for a sensed
+%   relational fluent, and is `[]` when the domain does not say.
+sensing(A, Outcomes) :-
+    current_predicate(user:senses/5),
+    \+ \+ user:senses(A, _, _, _, _),
+    !,
+    findall(O, user:senses(A, O, _, _, _), Os),
+    sort(Os, Outcomes).
+sensing(A, Outcomes) :-
+    current_predicate(user:senses/2),
+    user:senses(A, F),
+    !,
+    (   current_predicate(user:rel_fluent/1), user:rel_fluent(F)
+    ->  Outcomes = [true, false]
+    ;   Outcomes = []
+    ).
+
+%!  sensed(+A, -S, +H) is semidet.
+%
+%   S is the outcome of the most recent execution of sensing action A in
+%   H, or, when it was rolled past, the one kept in the database.
+sensed(A, S, H) :-
+    memberchk(e(A, S0), H),
+    !,
+    S = S0.
+sensed(A, S, _) :-
+    db_sensed(A, S).
+
+%!  calc_arg(+A, -A1, +H) is nondet.
+%
+%   A1 is action A with every argument that is (or contains) a fluent
+%   replaced by its value at H.
+calc_arg(A, A1, H) :-
+    ensure_initialized,
+    (   compound(A)
+    ->  compound_name_arguments(A, N, Args),
+        maplist(subf_arg(H), Args, Args1),
+        compound_name_arguments(A1, N, Args1)
+    ;   A1 = A
+    ).
+
+%!  system_action(?A) is nondet.
+%
+%   A is handled by the cycle, never sent to a device.
+system_action(e(_, _)).
+system_action(stop_interrupts).
+system_action(sim(_)).
+system_action(wait).
+system_action(halt_exec).
+system_action(abort_exec).
+system_action(break_exec).
+system_action(pause_exec).
+system_action(reset_exec).
+system_action(debug_exec).
+system_action(start_exec).
+system_action(test(_)).
+
+%!  before(+H1, +H2) is semidet.
+%
+%   History H1 is a prefix in time (a suffix of the list) of history H2.
+before(H1, H2) :-
+    append(_, H1, H2),
+    !.
+
+%!  assume(+F, +V, +H, -H1) is det.
+%
+%   H1 is H where fluent F is taken to have value V (until an action
+%   changes it), recorded as `e(F,V)`.
+assume(F, V, H, [e(F, V)|H]).
+
+%!  domain(?V, +D) is nondet.
+%
+%   V is an element of domain D: a list, or the name of a domain the
+%   application defines as a list (`fl([1,2,3])`) or as a generator
+%   (`location(L)`, `between(1,6)`).
+domain(V, D) :-
+    getdomain(D, L),
+    member(V, L).
+
+%!  getdomain(+D, -L) is det.
+%
+%   L is the list of the elements of domain D (see domain/2).
+getdomain(D, L) :-
+    is_list(D),
+    !,
+    L = D.
+getdomain(D, L) :-
+    must_be(callable, D),
+    findall(X, call(user:D, X), Xs),
+    (   Xs = [L0], is_list(L0)
+    ->  L = L0
+    ;   L = Xs
+    ).
+
+%!  debug_snapshot(+H, -Pairs) is det.
+%
+%   Pairs lists `Fluent-Value` for every ground fluent instance the
+%   domain declares, with its value at H (`unknown` when it has none).
+debug_snapshot(H, Pairs) :-
+    ensure_initialized,
+    findall(F, (declared_instance(F), ground(F)), Fs0),
+    sort(Fs0, Fs),
+    maplist(snapshot_pair(H), Fs, Pairs).
+
+snapshot_pair(H, F, F-V) :-
+    (   has_val(F, V0, H), V0 \== '$unknown'
+    ->  V = V0
+    ;   V = unknown
+    ).
+
+                 /*******************************
+                 *          PROGRESSION         *
+                 *******************************/
+
+%!  set_roll_policy(+Policy) is det.
+%
+%   Policy is `default` (the domain's roll_parameters/3, else
+%   default_roll_policy/1), `off` (never roll) or `roll(L,M,N)`: may roll
+%   once the history is longer than L, must once longer than M, keep the
+%   last N actions.
+set_roll_policy(P) :-
+    var(P),
+    !,
+    instantiation_error(P).
+set_roll_policy(default) :-
+    !,
+    retractall(policy(_)).
+set_roll_policy(off) :-
+    !,
+    retractall(policy(_)),
+    assertz(policy(off)).
+set_roll_policy(roll(L, M, N)) :-
+    !,
+    must_be(nonneg, L),
+    must_be(nonneg, M),
+    must_be(nonneg, N),
+    retractall(policy(_)),
+    assertz(policy(roll(L, M, N))).
+set_roll_policy(P) :-
+    domain_error(roll_policy, P).
+
+%!  roll_policy(-Policy) is det.
+%
+%   Policy is the policy in force: `off` or `roll(L,M,N)`.
+roll_policy(P) :-
+    policy(P0),
+    !,
+    P = P0.
+roll_policy(roll(L, M, N)) :-
+    current_predicate(user:roll_parameters/3),
+    user:roll_parameters(L, M, N),
+    !.
+roll_policy(P) :-
+    default_roll_policy(P).
+
+%!  must_roll(+H) is semidet.
+%
+%   The history is longer than the policy's M: roll_db/2 must be called.
+must_roll(H) :-
+    roll_policy(roll(_, M, _)),
+    longer_than(H, M).
+
+%!  can_roll(+H) is semidet.
+%
+%   The history is longer than the policy's L: rolling is worth it when
+%   there is idle time.
+can_roll(H) :-
+    roll_policy(roll(L, _, _)),
+    longer_than(H, L).
+
+longer_than(H, N) :-
+    length(Prefix, N),
+    append(Prefix, [_|_], H),
+    !.
+
+%!  roll_db(+H, -H1) is det.
+%
+%   Progress the database through all but the last N actions of H (N of
+%   the policy; all of H is kept when rolling is off); H1 is those N.
+roll_db(H, H1) :-
+    ensure_initialized,
+    (   roll_policy(roll(_, _, N))
+    ->  split_history(H, N, H1, Old),
+        reverse(Old, Chrono),
+        maplist(progress, Chrono),
+        retractall(cached_val(_, _, _, _))
+    ;   H1 = H
+    ).
+
+split_history(H, N, Keep, Old) :-
+    length(H, Len),
+    (   Len =< N
+    ->  Keep = H, Old = []
+    ;   length(Keep, N),
+        append(Keep, Old, H)
+    ).
+
+% progress(+A): apply A to the database; each effect is computed in the
+% database the previous actions produced, all before any is stored.
+progress(A) :-
+    findall(F-V, effect_any(A, F, V, []), Effects0),
+    first_per_fluent(Effects0, Effects),
+    maplist(store_effect, Effects),
+    remember(A).
+
+first_per_fluent([], []).
+first_per_fluent([F-V|Es], [F-V|Fs]) :-
+    exclude(same_fluent(F), Es, Es1),
+    first_per_fluent(Es1, Fs).
+
+same_fluent(F, F1-_) :-
+    F1 =@= F.
+
+% A newer value for F replaces the stored values of F's instances; the
+% newest value comes first.
+store_effect(F-V) :-
+    forall(( clause(db_val(F0, _), true, Ref), subsumes_term(F, F0) ),
+           erase(Ref)),
+    asserta(db_val(F, V)).
+
+remember(A) :-
+    retractall(db_last(_)),
+    assertz(db_last(A)),
+    (   A = e(S, O)
+    ->  retractall(db_sensed(S, _)),
+        assertz(db_sensed(S, O))
+    ;   db_executed(A0), A0 =@= A
+    ->  true
+    ;   assertz(db_executed(A))
+    ).

@@ -1,0 +1,184 @@
+/*  ConGolog: concurrency, interrupts, gexec, goal, atomic, sync.
+    Included by transfinal.pl (module transfinal).
+*/
+
+construct(conc, 2).
+construct(pconc, 2).
+construct(iconc, 1).
+construct(rconc, 2).
+construct(rconc, 1).
+construct(rrobin, 1).
+construct(interrupt, 2).
+construct(interrupt, 3).
+construct(prioritized_interrupts, 1).
+construct(gexec, 2).
+construct(gexec_run, 2).
+construct(goal, 4).
+construct(atomic, 1).
+construct(sync, 1).
+
+% conc: E1's steps first, then E2's.
+trans_c(conc(E1, E2), H, E, H1) :-
+    (   trans(E1, H, E3, H1),
+        pair(conc, E3, E2, E)
+    ;   trans(E2, H, E3, H1),
+        pair(conc, E1, E3, E)
+    ).
+final_c(conc(E1, E2), H) :-
+    final(E1, H),
+    final(E2, H).
+
+% pconc: E2 moves only when E1 has no step.
+trans_c(pconc(E1, E2), H, E, H1) :-
+    (   trans(E1, H, E3, H1)
+    *-> pair(pconc, E3, E2, E)
+    ;   trans(E2, H, E3, H1),
+        pair(pconc, E1, E3, E)
+    ).
+final_c(pconc(E1, E2), H) :-
+    final(E1, H),
+    final(E2, H).
+
+% A finished branch leaves the other one alone.
+pair(_, [], E, E) :- !.
+pair(_, E, [], E) :- !.
+pair(Op, E1, E2, E) :-
+    E =.. [Op, E1, E2].
+
+trans_c(iconc(E), H, conc(E1, iconc(E)), H1) :-
+    trans(E, H, E1, H1).
+final_c(iconc(_), _).
+
+trans_c(rconc(E1, E2), H, E, H1) :-
+    (   random(2) =:= 0
+    ->  trans_c(conc(E1, E2), H, E, H1)
+    ;   trans_c(conc(E2, E1), H, E, H1)
+    ).
+final_c(rconc(E1, E2), H) :-
+    final(E1, H),
+    final(E2, H).
+
+trans_c(rconc(L), H, rconc(L1), H1) :-
+    must_be(list, L),
+    random_permutation(L, Perm),
+    member(Ei, Perm),
+    trans(Ei, H, Ei1, H1),
+    replace_one(L, Ei, Ei1, L1).
+final_c(rconc(L), H) :-
+    final_all(L, H).
+
+% rrobin: the first program (in turn order) that steps goes last.
+trans_c(rrobin(L), H, rrobin(L1), H1) :-
+    must_be(list, L),
+    append(Before, [Ei|After], L),
+    trans(Ei, H, Ei1, H1),
+    append([After, Before, [Ei1]], L1).
+final_c(rrobin(L), H) :-
+    final_all(L, H).
+
+final_all(L, H) :-
+    forall(member(E, L), final(E, H)).
+
+replace_one([X|Xs], Y, Z, [Z|Xs]) :-
+    X == Y,
+    !.
+replace_one([X|Xs], Y, Z, [X|Ys]) :-
+    replace_one(Xs, Y, Z, Ys).
+
+trans_c(interrupt(C, E), H, E1, H1) :-
+    trans(while(interrupts_running, if(C, E, ?(false))), H, E1, H1).
+final_c(interrupt(C, E), H) :-
+    final(while(interrupts_running, if(C, E, ?(false))), H).
+
+trans_c(interrupt(V, C, E), H, E1, H1) :-
+    trans(while(interrupts_running, pi(V, if(C, E, ?(false)))), H, E1, H1).
+final_c(interrupt(V, C, E), H) :-
+    final(while(interrupts_running, pi(V, if(C, E, ?(false)))), H).
+
+% The system interrupts come first, the program's next, highest priority
+% first; stop_interrupts when none of them can move.
+trans_c(prioritized_interrupts(L), H, E1, H1) :-
+    interrupts_program(L, E),
+    trans(E, H, E1, H1).
+final_c(prioritized_interrupts(L), H) :-
+    interrupts_program(L, E),
+    final(E, H).
+
+interrupts_program(L, E) :-
+    must_be(list, L),
+    system_interrupts(S),
+    append(S, L, All),
+    foldr_pconc(All, E).
+
+foldr_pconc([], stop_interrupts).
+foldr_pconc([I|Is], pconc(I, E)) :-
+    foldr_pconc(Is, E).
+
+system_interrupts([ interrupt(haveExecuted(halt), halt_exec),
+                    interrupt(haveExecuted(abort), abort_exec),
+                    interrupt(haveExecuted(pause), break_exec),
+                    interrupt(haveExecuted(reset), reset_exec),
+                    interrupt(haveExecuted(debug), debug_exec)
+                  ]).
+
+% gexec(C,E): C is assumed true for E's first step; afterwards E runs
+% while C holds.
+trans_c(gexec(C, E), H, gexec_run(C, E1), H1) :-
+    trans(E, H, E1, H1).
+final_c(gexec(_, E), H) :-
+    final(E, H).
+
+trans_c(gexec_run(C, E), H, gexec_run(C, E1), H1) :-
+    holds(C, H),
+    trans(E, H, E1, H1).
+final_c(gexec_run(C, E), H) :-
+    (   final(E, H)
+    ->  true
+    ;   \+ holds(C, H)
+    ).
+
+% goal(S,E,F,R): E until S holds; once F holds (and S does not), R.
+trans_c(goal(S, E, F, R), H, E1, H1) :-
+    \+ holds(S, H),
+    (   holds(F, H)
+    ->  trans(R, H, E1, H1)
+    ;   trans(E, H, E2, H1),
+        E1 = goal(S, E2, F, R)
+    ).
+final_c(goal(S, _, F, R), H) :-
+    (   holds(S, H)
+    ->  true
+    ;   holds(F, H),
+        final(R, H)
+    ).
+
+% atomic(E): E's steps up to and including its next action, as one step.
+trans_c(atomic(E), H, atomic(E1), H1) :-
+    atomic_steps(E, H, E1, H1).
+final_c(atomic(E), H) :-
+    final(E, H).
+
+atomic_steps(E, H, E1, H1) :-
+    trans(E, H, E2, H2),
+    (   H2 == H
+    ->  (   atomic_steps(E2, H, E1, H1)
+        ;   final(E2, H),
+            E1 = E2,
+            H1 = H
+        )
+    ;   E1 = E2,
+        H1 = H2
+    ).
+
+% sync(L): every program of L steps with the same action.
+trans_c(sync([E|Es]), H, sync([E1|Es1]), H1) :-
+    trans(E, H, E1, H1),
+    H1 \== H,
+    sync_rest(Es, H, H1, Es1).
+sync_rest([], _, _, []).
+sync_rest([E|Es], H, H1, [E1|Es1]) :-
+    trans(E, H, E1, H1),
+    sync_rest(Es, H, H1, Es1).
+
+final_c(sync(L), H) :-
+    final_all(L, H).

@@ -1,0 +1,56 @@
+/*  Extensions: time, ttime, sim, wait, abort, and the system actions as
+    programs. Included by transfinal.pl (module transfinal).
+*/
+
+construct(time, 2).
+construct(ttime, 2).
+construct(sim, 1).
+construct(wait, 0).
+construct(abort, 0).
+construct(abort, 1).
+construct(stop_interrupts, 0).
+construct(halt_exec, 0).
+construct(abort_exec, 0).
+construct(break_exec, 0).
+construct(pause_exec, 0).
+construct(reset_exec, 0).
+construct(debug_exec, 0).
+construct(start_exec, 0).
+
+% time(E,S): E's first step, if found within S seconds.
+trans_c(time(E, S), H, E1, H1) :-
+    within(S, trans(E, H, E1, H1)).
+final_c(time(E, _), H) :-
+    final(E, H).
+
+% ttime(E,S): every step of E within S seconds.
+trans_c(ttime(E, S), H, ttime(E1, S), H1) :-
+    within(S, trans(E, H, E1, H1)).
+final_c(ttime(E, _), H) :-
+    final(E, H).
+
+within(S, Goal) :-
+    must_be(number, S),
+    catch(call_with_time_limit(S, Goal), time_limit_exceeded, fail).
+
+% sim(A): recorded, never executed; the projector applies A's effects.
+trans_c(sim(A), H, [], [sim(A1)|H]) :-
+    calc_arg(A, A1, H).
+
+trans_c(wait, H, [], [wait|H]).
+
+trans_c(abort, H, [], [abort_exec|H]).
+
+% abort(C): from now on C is assumed false.
+trans_c(abort(C), H, [], H1) :-
+    assume(C, false, H, H1).
+
+% The system actions as programs: one step, handled by the cycle.
+trans_c(stop_interrupts, H, [], [stop_interrupts|H]).
+trans_c(halt_exec, H, [], [halt_exec|H]).
+trans_c(abort_exec, H, [], [abort_exec|H]).
+trans_c(break_exec, H, [], [break_exec|H]).
+trans_c(pause_exec, H, [], [pause_exec|H]).
+trans_c(reset_exec, H, [], [reset_exec|H]).
+trans_c(debug_exec, H, [], [debug_exec|H]).
+trans_c(start_exec, H, [], [start_exec|H]).

@@ -1,0 +1,190 @@
+:- module(transfinal,
+          [ trans/4,                  % +E, +H, -E1, -H1
+            final/2,                  % +E, +H
+            ttrans/4,                 % +E, +H, -E1, -H1
+            ttrans/5,                 % +E, +H, -E1, -H1, +Max
+            trans_star/4,             % +E, +H, -E1, -H1
+            tfinal/2,                 % +E, +H
+            do/3,                     % +E, +H, -H1
+            holds/2,                  % +Cond, +H
+            subv/4                    % +Name, +X, +T, -T1
+          ]).
+/** <module> The IndiGolog transition system
+
+trans/4 and final/2 for every construct of LANGUAGE.md, in the order of
+alternatives it prescribes (online execution commits to the first step).
+The constructs are grouped by family, one file each: golog.pl (sequence,
+tests, choice, conditionals, loops, pi, procedures, primitive actions),
+congolog.pl (concurrency, interrupts, gexec, goal, atomic, sync),
+search.pl (search, searchn, commit) and extensions.pl (time, sim, wait,
+abort, system actions).
+
+Every condition is evaluated by the projector (eval/3). The domain is read
+from module `user`. A term that is no construct is a procedure call when
+the domain has proc/2 for it (the first matching clause), else a primitive
+action.
+*/
+
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(error)).
+:- use_module(library(random)).
+:- use_module(library(time)).
+:- use_module('../eval/projector').
+
+:- discontiguous trans_c/4, final_c/2, construct/2.
+
+:- include(golog).
+:- include(congolog).
+:- include(search).
+:- include(extensions).
+
+%!  trans(+E, +H, -E1, -H1) is nondet.
+%
+%   Configuration (E,H) can make one step to (E1,H1). H1 is H, or H with
+%   one more action at its front.
+trans(E, _, _, _) :-
+    var(E),
+    !,
+    instantiation_error(E).
+trans(E, H, E1, H1) :-
+    is_construct(E),
+    !,
+    trans_c(E, H, E1, H1).
+trans(E, H, E1, H1) :-
+    proc_body(E, Body),
+    !,
+    trans(Body, H, E1, H1).
+trans(A, H, [], [A1|H]) :-
+    calc_arg(A, A1, H),
+    primitive_action(A1),
+    possible(A1, H).
+
+%!  final(+E, +H) is semidet.
+%
+%   Configuration (E,H) may legally terminate.
+final(E, _) :-
+    var(E),
+    !,
+    instantiation_error(E).
+final(E, H) :-
+    is_construct(E),
+    !,
+    final_c(E, H).
+final(E, H) :-
+    proc_body(E, Body),
+    !,
+    final(Body, H).
+
+is_construct(E) :-
+    functor(E, N, A),
+    construct(N, A).
+
+proc_body(E, Body) :-
+    current_predicate(user:proc/2),
+    user:proc(E, Body),
+    !.
+
+primitive_action(A) :-
+    builtin_action(A),
+    !.
+primitive_action(A) :-
+    current_predicate(user:prim_action/1),
+    user:prim_action(A).
+
+builtin_action(set(_)).
+builtin_action(unset(_)).
+
+possible(A, _) :-
+    builtin_action(A),
+    !.
+possible(A, H) :-
+    current_predicate(user:poss/2),
+    user:poss(A, C),
+    holds(C, H).
+
+%!  holds(+Cond, +H) is nondet.
+%
+%   Cond is true at H for the projector (`eval(Cond, H, true)`).
+holds(C, H) :-
+    eval(C, H, true).
+
+%!  subv(+Name, +X, +T, -T1) is det.
+%
+%   T1 is T with every occurrence of Name (an atom, or a list of them)
+%   replaced by X (a list of the same length for a list of names). A
+%   plain structural replace: legacy programs name variables with atoms.
+subv(Names, Xs, T, T1) :-
+    is_list(Names),
+    !,
+    foldl(subv1, Names, Xs, T, T1).
+subv(Name, X, T, T1) :-
+    subv1(Name, X, T, T1).
+
+subv1(Name, X, T0, T) :-
+    subst(T0, Name, X, T).
+
+subst(T, Name, X, X) :-
+    T == Name,
+    !.
+subst(T, _, _, T) :-
+    \+ compound(T),
+    !.
+subst(T, Name, X, T1) :-
+    compound_name_arguments(T, F, Args),
+    subst_list(Args, Name, X, Args1),
+    compound_name_arguments(T1, F, Args1).
+
+subst_list([], _, _, []).
+subst_list([A|As], Name, X, [A1|As1]) :-
+    subst(A, Name, X, A1),
+    subst_list(As, Name, X, As1).
+
+%!  ttrans(+E, +H, -E1, -H1) is nondet.
+%
+%   Reflexive transitive closure of trans/4.
+ttrans(E, H, E, H).
+ttrans(E, H, E1, H1) :-
+    trans(E, H, E2, H2),
+    ttrans(E2, H2, E1, H1).
+
+%!  trans_star(+E, +H, -E1, -H1) is nondet.
+%
+%   Same as ttrans/4.
+trans_star(E, H, E1, H1) :-
+    ttrans(E, H, E1, H1).
+
+%!  ttrans(+E, +H, -E1, -H1, +Max) is nondet.
+%
+%   Reflexive transitive closure of trans/4 in at most Max steps.
+ttrans(E, H, E, H, Max) :-
+    must_be(nonneg, Max).
+ttrans(E, H, E1, H1, Max) :-
+    Max > 0,
+    trans(E, H, E2, H2),
+    Max1 is Max - 1,
+    ttrans(E2, H2, E1, H1, Max1).
+
+%!  tfinal(+E, +H) is semidet.
+%
+%   (E,H) is final, or becomes final by steps that add no action.
+tfinal(E, H) :-
+    final(E, H),
+    !.
+tfinal(E, H) :-
+    trans(E, H, E1, H1),
+    H1 == H,
+    tfinal(E1, H),
+    !.
+
+%!  do(+E, +H, -H1) is nondet.
+%
+%   Offline execution: H1 is a history at which E, started at H, reaches
+%   a final configuration. Tries final before trans at every step, like
+%   the cycle, and backtracks over the alternatives.
+do(E, H, H1) :-
+    final(E, H),
+    H1 = H.
+do(E, H, H1) :-
+    trans(E, H, E1, H2),
+    do(E1, H2, H1).
