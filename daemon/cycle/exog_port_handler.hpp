@@ -1,0 +1,55 @@
+#pragma once
+// What a line of the exogenous port means, as the daemon decides it: the line
+// is read by prolog/em/exog_port.pl as data and checked against the domain's
+// exog_action/1. Accepted actions and the system requests halt/abort/debug go
+// into the exogenous queue (the program's system interrupts react to them);
+// pause/resume/status are asked of the cycle directly.
+#include "cycle/cycle_control.hpp"
+#include "em/exog_line_handler.hpp"
+#include "em/exog_sink.hpp"
+
+#include <memory>
+#include <string>
+#include <string_view>
+
+namespace indigologd::cycle {
+
+class ExogPortHandler : public em::ExogLineHandler {
+public:
+    struct Limits {
+        std::size_t max_term_chars = 64 * 1024;  // exog_port.pl max_length
+        std::size_t max_term_depth = 256;        // exog_port.pl max_depth
+    };
+
+    // Prolog must be initialised before the first line. The handler gives the
+    // thread that calls it (the server's) a Prolog engine of its own, and
+    // loads exog_port.pl from `prolog_dir` if it is not loaded yet.
+    ExogPortHandler(em::ExogSink& sink, CycleControl& control, std::string prolog_dir);
+    ExogPortHandler(em::ExogSink& sink, CycleControl& control, std::string prolog_dir,
+                    Limits limits);
+    ~ExogPortHandler() override;
+
+    std::string handle_line(std::string_view line,
+                            std::chrono::steady_clock::time_point received) override;
+
+private:
+    struct Decision {
+        std::string kind;  // "action", "system" or "error"
+        std::string text;
+    };
+    Decision decide(std::string_view line);
+    std::string system_request(const std::string& name,
+                               std::chrono::steady_clock::time_point received);
+    void push(const std::string& action, std::chrono::steady_clock::time_point received);
+    std::string status_reply() const;
+
+    em::ExogSink& sink_;
+    CycleControl& control_;
+    std::string prolog_dir_;
+    Limits limits_;
+    // Looked up on the calling thread at the first line, once the engine exists.
+    struct Prolog;
+    std::unique_ptr<Prolog> prolog_;
+};
+
+}  // namespace indigologd::cycle

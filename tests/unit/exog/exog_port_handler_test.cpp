@@ -1,0 +1,178 @@
+// The daemon's port handler behind a real server socket: Prolog reads the
+// lines (on the server's thread, with an engine of its own), accepted events
+// reach the sink in order, system requests reach the cycle.
+#include "cycle/exog_port_handler.hpp"
+#include "em/exog_server.hpp"
+#include "prolog/runtime.hpp"
+
+#include "test_client.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <thread>
+
+namespace indigologd::cycle {
+namespace {
+
+using namespace std::chrono_literals;
+using em::test::TestClient;
+
+class RecordingSink : public em::ExogSink {
+public:
+    void push(em::ExogEvent event) override {
+        std::lock_guard<std::mutex> lock(mutex_);
+        events_.push_back(std::move(event));
+    }
+    std::vector<em::ExogEvent> events() const {
+        std::lock_guard<std::mutex> lock(mutex_);
+        return events_;
+    }
+
+private:
+    mutable std::mutex mutex_;
+    std::vector<em::ExogEvent> events_;
+};
+
+class FakeControl : public CycleControl {
+public:
+    void pause() override { paused = true; }
+    void resume() override { paused = false; }
+    CycleStatus status() const override {
+        CycleStatus s;
+        s.history_length = 12;
+        s.last_actions = {"up", "on(3)"};
+        s.pending_events = 2;
+        s.computing_step = true;
+        s.paused = paused;
+        return s;
+    }
+    std::atomic<bool> paused{false};
+};
+
+// Prolog once per process, with a tiny domain in user.
+class PrologDomain : public ::testing::Environment {
+public:
+    void SetUp() override {
+        prolog::Runtime::initialize("unit_exog");
+        const std::string path = std::string(TEST_BINARY_DIR) + "/exog_port_handler_domain.pl";
+        std::ofstream(path) << "exog_action(on(N)) :- integer(N).\n"
+                               "exog_action(heat).\n"
+                               "exog_action(e(_)).\n"
+                               "fly(me) :- halt(7).\n";  // would end the test if ever called
+        prolog::Runtime::load_user_files({path});
+    }
+};
+const auto* const g_domain = ::testing::AddGlobalTestEnvironment(new PrologDomain);
+
+class ExogPortHandlerTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        server_ = std::make_unique<em::ExogServer>(em::ExogServerConfig{}, handler_);
+        server_->start();
+    }
+    void TearDown() override { server_->stop(); }
+
+    RecordingSink sink_;
+    FakeControl control_;
+    ExogPortHandler handler_{sink_, control_, prolog::Runtime::prolog_dir()};
+    std::unique_ptr<em::ExogServer> server_;
+};
+
+TEST_F(ExogPortHandlerTest, AcceptedActionIsQueuedWithItsArrival) {
+    TestClient client(server_->port());
+    const auto before = std::chrono::steady_clock::now();
+    ASSERT_TRUE(client.send("on( 3 ).\n"));
+    EXPECT_EQ(client.read_line(), "ok on(3)");
+    const auto events = sink_.events();
+    ASSERT_EQ(events.size(), 1u);
+    EXPECT_EQ(events[0].text, "on(3)");
+    EXPECT_EQ(events[0].source, "port");
+    EXPECT_EQ(events[0].kind, em::ExogEvent::Kind::action);
+    EXPECT_GE(events[0].received, before);
+    EXPECT_LE(events[0].arrived, std::chrono::system_clock::now());
+}
+
+TEST_F(ExogPortHandlerTest, RepliesOfTheProtocolExamples) {
+    TestClient client(server_->port());
+    ASSERT_TRUE(client.send("on(3).\nheat\nfly(me).\n{\"exog\":\"on(4)\"}\n"));
+    EXPECT_EQ(client.read_line(), "ok on(3)");
+    EXPECT_EQ(client.read_line(), "ok heat");
+    EXPECT_EQ(client.read_line(), "error not an exogenous action: fly(me)");
+    EXPECT_EQ(client.read_line(), "ok on(4)");
+    EXPECT_EQ(sink_.events().size(), 3u);
+}
+
+TEST_F(ExogPortHandlerTest, BadLinesAreAnsweredAndNothingIsQueued) {
+    TestClient client(server_->port());
+    ASSERT_TRUE(client.send("on(X)\n'unterminated\non(1). on(2).\n\n" + std::string(3000, '(') +
+                            "\n\xff\xfe\nX = f(X)\n"));
+    EXPECT_EQ(client.read_line(), "error variables are not accepted: X");
+    EXPECT_EQ(client.read_line().value_or("").rfind("error Syntax error", 0), 0u);
+    EXPECT_EQ(client.read_line(), "error one term per line: text after the term");
+    EXPECT_EQ(client.read_line(), "error empty line");
+    EXPECT_EQ(client.read_line(), "error term nested too deep (more than 256)");
+    EXPECT_EQ(client.read_line(), "error line is not valid UTF-8");
+    EXPECT_EQ(client.read_line(), "error variables are not accepted: X");
+    EXPECT_TRUE(sink_.events().empty());
+    ASSERT_TRUE(client.send("heat\n"));
+    EXPECT_EQ(client.read_line(), "ok heat");
+}
+
+TEST_F(ExogPortHandlerTest, HaltAbortDebugAreQueuedAsSystemActions) {
+    TestClient client(server_->port());
+    ASSERT_TRUE(client.send("halt.\nabort\ndebug.\n"));
+    EXPECT_EQ(client.read_line(), "ok halt");
+    EXPECT_EQ(client.read_line(), "ok abort");
+    EXPECT_EQ(client.read_line(), "ok debug");
+    const auto events = sink_.events();
+    ASSERT_EQ(events.size(), 3u);
+    EXPECT_EQ(events[0].text, "halt");
+    EXPECT_EQ(events[1].text, "abort");
+    EXPECT_EQ(events[2].text, "debug");
+}
+
+TEST_F(ExogPortHandlerTest, PauseResumeStatusGoToTheCycle) {
+    TestClient client(server_->port());
+    ASSERT_TRUE(client.send("pause\nstatus.\nresume.\nstatus\n"));
+    EXPECT_EQ(client.read_line(), "ok pause");
+    EXPECT_EQ(client.read_line(),
+              "ok status history=12 pending=2 computing=true paused=true last=[up,on(3)]");
+    EXPECT_EQ(client.read_line(), "ok resume");
+    EXPECT_EQ(client.read_line(),
+              "ok status history=12 pending=2 computing=true paused=false last=[up,on(3)]");
+    EXPECT_TRUE(sink_.events().empty());
+}
+
+TEST_F(ExogPortHandlerTest, ManyEventsFromSeveralConnectionsKeepTheirOrder) {
+    constexpr int kConnections = 4;
+    constexpr int kEvents = 2500;
+    std::vector<std::thread> senders;
+    for (int c = 0; c < kConnections; ++c) {
+        senders.emplace_back([&, c] {
+            TestClient client(server_->port());
+            std::string batch;
+            for (int i = 0; i < kEvents; ++i) {
+                batch += "e(c" + std::to_string(c) + "-" + std::to_string(i) + ")\n";
+            }
+            client.send(batch);
+            for (int i = 0; i < kEvents; ++i) client.read_line();
+        });
+    }
+    for (auto& t : senders) t.join();
+    const auto events = sink_.events();
+    ASSERT_EQ(events.size(), static_cast<std::size_t>(kConnections * kEvents));
+    std::map<std::string, int> next;
+    for (const auto& event : events) {
+        // e(c1-17)
+        const auto dash = event.text.find('-');
+        const std::string connection = event.text.substr(2, dash - 2);
+        EXPECT_EQ(std::stoi(event.text.substr(dash + 1)), next[connection]++) << event.text;
+    }
+}
+
+}  // namespace
+}  // namespace indigologd::cycle
