@@ -1,0 +1,332 @@
+#include "em/framing.hpp"
+
+#include <cerrno>
+#include <cstdlib>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "em/term_text.hpp"
+
+namespace indigologd::em {
+
+namespace {
+
+bool is_layout(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
+
+bool parse_number(std::string_view text, long* out) {
+    const std::string s(trim(text));
+    if (s.empty()) return false;
+    char* end = nullptr;
+    errno = 0;
+    const long value = std::strtol(s.c_str(), &end, 10);
+    if (errno != 0 || end != s.c_str() + s.size()) return false;
+    *out = value;
+    return true;
+}
+
+Decoded refuse(std::string why) {
+    Decoded d;
+    d.error = std::move(why);
+    return d;
+}
+
+Decoded accept(Message m) {
+    Decoded d;
+    d.ok = true;
+    d.message = std::move(m);
+    return d;
+}
+
+// The term text of a frame: without leading layout and the closing full stop.
+std::string_view frame_term(std::string_view frame) {
+    std::string_view t = trim(frame);
+    if (!t.empty() && t.back() == '.') t.remove_suffix(1);
+    return trim(t);
+}
+
+// The message of a legacy list `[Type, Args...]` or of a 2024-25 compound
+// `type(Args...)`, once split; `wrapped` tells which (they differ in arity).
+Decoded decode_parts(const std::string& type, const std::vector<std::string>& args, bool legacy) {
+    Message m;
+    auto arity_error = [&] { return refuse("wrong number of arguments for `" + type + "`"); };
+    if (type == "execute") {
+        m.type = MessageType::execute;
+        // legacy: execute, N, T, C;  2024-25: execute(N, C)
+        if (args.size() != (legacy ? 3u : 2u)) return arity_error();
+        if (!parse_number(args[0], &m.number)) return refuse("action number is not an integer: " + args[0]);
+        if (legacy) m.sensing_action = leading_functor(args[1]) == "sensing";
+        m.text = args.back();
+        return accept(std::move(m));
+    }
+    if (type == "sensing") {
+        m.type = MessageType::sensing;
+        // legacy: sensing, N, S;  2024-25: sensing(A, N, S) (or sensing(N, S))
+        if (legacy ? args.size() != 2 : (args.size() != 3 && args.size() != 2)) return arity_error();
+        const std::string& n = args.size() == 3 ? args[1] : args[0];
+        if (!parse_number(n, &m.number)) return refuse("action number is not an integer: " + n);
+        if (args.size() == 3) m.action = args[0];
+        m.text = args.back();
+        return accept(std::move(m));
+    }
+    if (type == "exog_action" || type == "exog") {
+        m.type = MessageType::exog;
+        if (args.size() != 1) return arity_error();
+        m.text = args[0];
+        return accept(std::move(m));
+    }
+    if (type == "terminate") {
+        m.type = MessageType::terminate;
+        if (!args.empty()) return arity_error();
+        return accept(std::move(m));
+    }
+    return refuse("unknown message `" + type + "`");
+}
+
+Decoded decode_legacy(std::string_view term) {
+    const std::vector<std::string> outer = split_bracketed(term);
+    if (outer.size() != 2) return refuse("expected [Sender, Message]");
+    const std::vector<std::string> inner = split_bracketed(outer[1]);
+    if (inner.empty()) return refuse("expected the message as a list [Type, ...]");
+    const std::string type = leading_functor(inner[0]);
+    if (type.empty() || type != trim(inner[0])) return refuse("message type is not an atom: " + inner[0]);
+    Decoded d = decode_parts(type, std::vector<std::string>(inner.begin() + 1, inner.end()), true);
+    if (d.ok) {
+        const std::string sender = leading_functor(outer[0]);
+        d.message.device = sender.empty() ? outer[0] : sender;
+    }
+    return d;
+}
+
+Decoded decode_modern(std::string_view term) {
+    const std::string type = leading_functor(term);
+    if (type.empty()) return refuse("expected a message term such as execute(N, C)");
+    if (type == term) return decode_parts(type, {}, false);
+    if (term.front() == '\'') return refuse("quoted message name");
+    const std::vector<std::string> args = split_bracketed(term.substr(type.size()));
+    if (args.empty()) return refuse("expected arguments after `" + type + "`");
+    return decode_parts(type, args, false);
+}
+
+std::size_t json_depth(std::string_view line) {
+    std::size_t depth = 0, deepest = 0;
+    bool in_string = false;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+        const char c = line[i];
+        if (in_string) {
+            if (c == '\\') ++i;
+            else if (c == '"') in_string = false;
+        } else if (c == '"') {
+            in_string = true;
+        } else if (c == '[' || c == '{') {
+            deepest = std::max(deepest, ++depth);
+        } else if ((c == ']' || c == '}') && depth > 0) {
+            --depth;
+        }
+    }
+    return deepest;
+}
+
+// A term-text field of a JSON message; numbers are taken as their text.
+bool json_term_field(const nlohmann::json& j, const char* key, std::string* out) {
+    const auto it = j.find(key);
+    if (it == j.end()) return false;
+    if (it->is_string()) *out = it->get<std::string>();
+    else if (it->is_number()) *out = it->dump();
+    else return false;
+    return true;
+}
+
+Decoded decode_json(std::string_view line, const FrameLimits& limits) {
+    line = trim(line);
+    if (json_depth(line) > limits.max_depth) return refuse("JSON nested too deeply");
+    const nlohmann::json j = nlohmann::json::parse(line.begin(), line.end(), nullptr, false);
+    if (j.is_discarded()) return refuse("not valid JSON");
+    if (!j.is_object()) return refuse("JSON message is not an object");
+    const auto type_it = j.find("type");
+    if (type_it == j.end() || !type_it->is_string()) return refuse("JSON message without a string \"type\"");
+    const std::string type = type_it->get<std::string>();
+    Message m;
+    auto number = [&]() -> bool {
+        const auto it = j.find("n");
+        if (it == j.end() || !it->is_number_integer()) return false;
+        m.number = it->get<long>();
+        return true;
+    };
+    if (type == "execute") {
+        m.type = MessageType::execute;
+        if (!number()) return refuse("execute without an integer \"n\"");
+        if (!json_term_field(j, "code", &m.text)) return refuse("execute without a \"code\"");
+        const auto t = j.find("action_type");
+        m.sensing_action = t != j.end() && t->is_string() && t->get<std::string>() == "sensing";
+    } else if (type == "sensing") {
+        m.type = MessageType::sensing;
+        if (!number()) return refuse("sensing without an integer \"n\"");
+        if (!json_term_field(j, "outcome", &m.text)) return refuse("sensing without an \"outcome\"");
+    } else if (type == "exog") {
+        m.type = MessageType::exog;
+        if (!json_term_field(j, "code", &m.text)) return refuse("exog without a \"code\"");
+    } else if (type == "terminate") {
+        m.type = MessageType::terminate;
+    } else if (type == "hello") {
+        m.type = MessageType::hello;
+        const auto d = j.find("device");
+        if (d == j.end() || !d->is_string() || d->get<std::string>().empty())
+            return refuse("hello without a \"device\" name");
+        m.device = d->get<std::string>();
+        return accept(std::move(m));
+    } else {
+        return refuse("unknown message type \"" + type + "\"");
+    }
+    if (m.type != MessageType::terminate) {
+        const std::string why = check_term_syntax(m.text, limits.max_depth);
+        if (!why.empty()) return refuse("bad term in JSON message: " + why);
+    }
+    return accept(std::move(m));
+}
+
+std::string sender_atom(const Message& m) { return quote_atom(m.device.empty() ? "unknown" : m.device); }
+
+std::string encode_legacy(const Message& m) {
+    const std::string head = "[" + sender_atom(m) + ",[";
+    switch (m.type) {
+        case MessageType::execute:
+            return head + "execute," + std::to_string(m.number) + "," +
+                   (m.sensing_action ? "sensing," : "nonsensing,") + m.text + "]].\n";
+        case MessageType::sensing:
+            return head + "sensing," + std::to_string(m.number) + "," + m.text + "]].\n";
+        case MessageType::exog:
+            return head + "exog_action," + m.text + "]].\n";
+        case MessageType::terminate:
+            return head + "terminate]].\n";
+        case MessageType::hello:
+            return {};
+    }
+    return {};
+}
+
+std::string encode_modern(const Message& m) {
+    switch (m.type) {
+        case MessageType::execute:
+            return "execute(" + std::to_string(m.number) + ", " + m.text + "). ";
+        case MessageType::sensing:
+            return "sensing(" + (m.action.empty() ? std::string("unknown") : m.action) + ", " +
+                   std::to_string(m.number) + ", " + m.text + "). ";
+        case MessageType::exog:
+            return "exog_action(" + m.text + "). ";
+        case MessageType::terminate:
+            return "terminate. ";
+        case MessageType::hello:
+            return {};
+    }
+    return {};
+}
+
+std::string encode_json(const Message& m) {
+    nlohmann::json j;
+    switch (m.type) {
+        case MessageType::execute:
+            j = {{"type", "execute"}, {"n", m.number},
+                 {"action_type", m.sensing_action ? "sensing" : "nonsensing"}, {"code", m.text}};
+            break;
+        case MessageType::sensing:
+            j = {{"type", "sensing"}, {"n", m.number}, {"outcome", m.text}};
+            break;
+        case MessageType::exog:
+            j = {{"type", "exog"}, {"code", m.text}};
+            break;
+        case MessageType::terminate:
+            j = {{"type", "terminate"}};
+            break;
+        case MessageType::hello:
+            j = {{"type", "hello"}, {"device", m.device}};
+            break;
+    }
+    // Replacement keeps invalid UTF-8 from a device from throwing here.
+    return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
+}  // namespace
+
+const char* framing_name(Framing framing) {
+    switch (framing) {
+        case Framing::unknown: return "unknown";
+        case Framing::legacy_term: return "legacy-term";
+        case Framing::modern_term: return "term";
+        case Framing::json_lines: return "json";
+    }
+    return "unknown";
+}
+
+const char* message_type_name(MessageType type) {
+    switch (type) {
+        case MessageType::execute: return "execute";
+        case MessageType::sensing: return "sensing";
+        case MessageType::exog: return "exog";
+        case MessageType::terminate: return "terminate";
+        case MessageType::hello: return "hello";
+    }
+    return "unknown";
+}
+
+Framing detect_framing(std::string_view bytes, bool* garbage) {
+    if (garbage) *garbage = false;
+    for (const char c : bytes) {
+        if (is_layout(c)) continue;
+        if (c == '[') return Framing::legacy_term;
+        if (c == '{') return Framing::json_lines;
+        if ((c >= 'a' && c <= 'z') || c == '\'') return Framing::modern_term;
+        if (garbage) *garbage = true;
+        return Framing::unknown;
+    }
+    return Framing::unknown;
+}
+
+FrameEnd find_frame_end(Framing framing, std::string_view bytes, const FrameLimits& limits) {
+    FrameEnd end;
+    if (framing == Framing::json_lines) {
+        const std::size_t nl = bytes.find('\n');
+        if (nl != std::string_view::npos) {
+            end.status = FrameEnd::Status::complete;
+            end.length = nl + 1;
+        }
+        return end;
+    }
+    if (framing == Framing::unknown) return end;
+    const TermScan scan = find_term_end(bytes, limits.max_depth);
+    switch (scan.status) {
+        case TermScan::Status::complete:
+            end.status = FrameEnd::Status::complete;
+            end.length = scan.length;
+            break;
+        case TermScan::Status::incomplete: end.status = FrameEnd::Status::incomplete; break;
+        case TermScan::Status::too_deep: end.status = FrameEnd::Status::too_deep; break;
+    }
+    return end;
+}
+
+Decoded decode_frame(Framing framing, std::string_view frame, const FrameLimits& limits) {
+    if (frame.size() > limits.max_frame_bytes) return refuse("frame longer than the limit");
+    if (framing == Framing::json_lines) return decode_json(frame, limits);
+    if (framing == Framing::unknown) return refuse("framing not known");
+    const std::string_view term = frame_term(frame);
+    const std::string why = check_term_syntax(term, limits.max_depth);
+    if (!why.empty()) return refuse(why);
+    Decoded d = framing == Framing::legacy_term ? decode_legacy(term) : decode_modern(term);
+    if (d.ok && (d.message.type == MessageType::execute || d.message.type == MessageType::exog ||
+                 d.message.type == MessageType::sensing) && trim(d.message.text).empty())
+        return refuse("empty code");
+    return d;
+}
+
+std::string encode_message(Framing framing, const Message& message) {
+    switch (framing) {
+        case Framing::legacy_term: return encode_legacy(message);
+        case Framing::modern_term: return encode_modern(message);
+        case Framing::json_lines: return encode_json(message);
+        case Framing::unknown: return {};
+    }
+    return {};
+}
+
+}  // namespace indigologd::em

@@ -1,0 +1,53 @@
+#pragma once
+// Lexical work on Prolog term text as it crosses the wire: where a term
+// ends, whether it is plausibly one term, and how its arguments split.
+// This is deliberately not a Prolog reader (the daemon parses codes with
+// SWI-Prolog's own reader later, as data); it only has to find frame
+// boundaries without being fooled by quotes, 0'c codes and brackets, and to
+// refuse text that no reader could take (an unquoted atom with a space), so
+// that such a frame costs one error and not the connection. Pure functions:
+// no Prolog, no I/O, so the device SDK can link them too.
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace indigologd::em {
+
+struct TermScan {
+    enum class Status {
+        complete,    // a term ends at `length` (after its full stop and layout)
+        incomplete,  // more bytes are needed
+        too_deep,    // brackets nest deeper than allowed
+    };
+    Status status = Status::incomplete;
+    std::size_t length = 0;
+};
+
+// Where the first term of `bytes` ends: a full stop followed by a layout
+// character, outside quotes, not part of a symbol atom or a 0'c code.
+// Comments are not recognized: frames carry none, and a stray `%` must not
+// swallow the frames that follow it.
+TermScan find_term_end(std::string_view bytes, std::size_t max_depth);
+
+// Empty when `text` (a term without its full stop) has balanced brackets,
+// closed quotes, known characters and no two operands side by side
+// (`Hello World`); otherwise a one-line reason.
+std::string check_term_syntax(std::string_view text, std::size_t max_depth);
+
+// The trimmed texts of the comma-separated items directly inside the
+// brackets that open at text[0] and close at its end: `[a, f(b,c)]` gives
+// {"a", "f(b,c)"}. Empty when the text is not such a bracketed group (check
+// syntax first). `[]` or `()` give an empty list too: callers check sizes.
+std::vector<std::string> split_bracketed(std::string_view text);
+
+// The leading name of `text` when it is an atom or a compound in
+// functional notation (`execute(1, up)` gives "execute"); empty otherwise.
+std::string leading_functor(std::string_view text);
+
+// `text` when it is a plain atom (lowercase, alphanumerics), else quoted.
+std::string quote_atom(std::string_view text);
+
+std::string_view trim(std::string_view text);
+
+}  // namespace indigologd::em
