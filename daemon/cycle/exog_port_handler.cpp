@@ -48,6 +48,18 @@ void put_options(term_t list, std::size_t max_length, std::size_t max_depth) {
     prolog::put(list, tail);
 }
 
+// exog_line/4 answers an atom and a string: their text, without going
+// through write/1 (this runs once per event).
+std::string text_of(term_t term) {
+    char* chars = nullptr;
+    size_t length = 0;
+    if (!PL_get_nchars(term, &length, &chars, CVT_ATOM | CVT_STRING | BUF_STACK | REP_UTF8)) {
+        PL_clear_exception();
+        return prolog::text_of(term, false);
+    }
+    return std::string(chars, length);
+}
+
 std::chrono::system_clock::time_point wall_time_of(std::chrono::steady_clock::time_point received) {
     const auto age = std::chrono::steady_clock::now() - received;
     return std::chrono::system_clock::now() -
@@ -101,7 +113,7 @@ ExogPortHandler::Decision ExogPortHandler::decide(std::string_view line) {
         // exog_line/4 is det by contract; failing is a bug on our side.
         throw prolog::PrologError("exog_port:exog_line/4 failed");
     }
-    return {prolog::text_of(args + 1, false), prolog::text_of(args + 2, false)};
+    return {text_of(args + 1), text_of(args + 2)};
 }
 
 std::string ExogPortHandler::system_request(const std::string& name,
@@ -132,7 +144,6 @@ void ExogPortHandler::push(const std::string& action,
     event.received = received;
     event.arrived = wall_time_of(received);
     sink_.push(std::move(event));
-    log::debug(kLog) << "queued " << action;
 }
 
 std::string ExogPortHandler::status_reply() const {

@@ -14,7 +14,6 @@ thread. The decision is returned as plain text so the C++ side never has to
 look inside a term.
 */
 
-:- use_module(library(option)).
 :- use_module(library(error)).
 
 %!  system_request(?Name) is nondet.
@@ -46,21 +45,23 @@ exog_line(Line, Kind, Text) :-
 
 exog_line(Line, Kind, Text, Options) :-
     must_be(list, Options),
-    option(max_length(MaxLength), Options, 65536),
-    option(max_depth(MaxDepth), Options, 256),
+    (   memberchk(max_length(MaxLength), Options) -> true ; MaxLength = 65536 ),
+    (   memberchk(max_depth(MaxDepth), Options) -> true ; MaxDepth = 256 ),
     catch(decide(Line, MaxLength, MaxDepth, Decision),
           Error,
           error_decision(Error, Decision)),
     decision_reply(Decision, Kind, Text).
 
 decide(Line, MaxLength, MaxDepth, Decision) :-
-    string_codes(Line, Codes),
-    length(Codes, Length),
+    string_length(Line, Length),
     (   Length > MaxLength
     ->  Decision = error(format("line too long (~D > ~D characters)", [Length, MaxLength]))
-    ;   blank_codes(Codes)
+    ;   split_string(Line, "", " \t\r\n", [""])
     ->  Decision = error(format("empty line", []))
-    ;   bracket_depth(Codes, Brackets), Brackets > MaxDepth
+    ;   Length > MaxDepth,      % shorter lines cannot nest deeper
+        string_codes(Line, Codes),
+        bracket_depth(Codes, 0, 0, Brackets),
+        Brackets > MaxDepth
     ->  Decision = error(format("term nested too deep (more than ~d)", [MaxDepth]))
     ;   read_line_term(Line, Term, Decision0)
     ->  (   nonvar(Decision0)
@@ -71,49 +72,45 @@ decide(Line, MaxLength, MaxDepth, Decision) :-
 
 %   read_line_term(+Line, -Term, -Decision)
 %
-%   Read exactly one term from Line; Decision stays unbound when the read
-%   succeeded. Trailing text other than layout is refused: `a. b.` is two
-%   terms, not one.
+%   Read exactly one term from Line (the final `.` is optional);
+%   Decision stays unbound when the read succeeded. Trailing text other
+%   than layout or a `%` comment is refused: `a. b.` is two terms, not one.
 read_line_term(Line, Term, Decision) :-
-    with_full_stop(Line, Text),
-    setup_call_cleanup(
-        open_string(Text, Stream),
-        read_one_term(Stream, Term, Decision),
-        close(Stream)).
-
-read_one_term(Stream, Term, Decision) :-
-    read_term(Stream, Term,
-              [ syntax_errors(error),
-                variable_names(Bindings),
-                quasi_quotations(QuasiQuotations),
-                cycles(false),
-                module(user)
-              ]),
+    read_term_from_atom(Line, Term,
+                        [ syntax_errors(error),
+                          variable_names(Bindings),
+                          quasi_quotations(QuasiQuotations),
+                          subterm_positions(Position),
+                          cycles(false),
+                          module(user)
+                        ]),
     (   QuasiQuotations \== []
     ->  Decision = error(format("quasi quotations are not accepted", []))
     ;   Bindings \== []
     ->  findall(Name, member(Name=_, Bindings), Names),
         atomic_list_concat(Names, ',', NameList),
         Decision = error(format("variables are not accepted: ~w", [NameList]))
-    ;   \+ only_layout_left(Stream)
+    ;   \+ only_layout_after(Line, Position)
     ->  Decision = error(format("one term per line: text after the term", []))
     ;   true
     ).
 
-%   with_full_stop(+Line, -Text)
+%   only_layout_after(+Line, +Position)
 %
-%   The final `.` is optional on the port. Without one, a full stop is
-%   added on a line of its own, so that a trailing `% comment` cannot hide it.
-with_full_stop(Line, Text) :-
-    split_string(Line, "", " \t\r\n", [Trimmed]),
-    (   sub_string(Trimmed, _, 1, 0, ".")
-    ->  Text = Trimmed
-    ;   string_concat(Trimmed, "\n.", Text)
+%   After the term (its subterm position ends at arg 2 of every position
+%   form) come at most a full stop, layout and a line comment.
+only_layout_after(Line, Position) :-
+    arg(2, Position, End),
+    sub_string(Line, End, _, 0, Rest0),
+    split_string(Rest0, "", " \t\r\n", [Rest1]),
+    (   string_concat(".", Rest2, Rest1)
+    ->  split_string(Rest2, "", " \t\r\n", [Rest])
+    ;   Rest = Rest1
+    ),
+    (   Rest == ""
+    ->  true
+    ;   sub_string(Rest, 0, 1, _, "%")
     ).
-
-only_layout_left(Stream) :-
-    read_string(Stream, _, Rest),
-    split_string(Rest, "", " \t\r\n", [""]).
 
 classify(Term, MaxDepth, Decision) :-
     (   \+ ground(Term)
@@ -177,27 +174,23 @@ one_line(Raw, Text) :-
     atomic_list_concat(Parts, ' ', Atom),
     atom_string(Atom, Text).
 
-blank_codes(Codes) :-
-    forall(member(C, Codes), code_type(C, space)).
-
-%   bracket_depth(+Codes, -Depth)
+%   bracket_depth(+Codes, +Open, +Max0, -Max)
 %
 %   Deepest nesting of ( [ { in the raw text, quotes ignored. Conservative
 %   on purpose: it runs before the reader, whose recursion on the C stack
 %   is what it protects.
-bracket_depth(Codes, Depth) :-
-    foldl(bracket_step, Codes, 0-0, _-Depth).
-
-bracket_step(C, Open0-Max0, Open-Max) :-
-    (   memberchk(C, `([{`)
+bracket_depth([], _, Max, Max).
+bracket_depth([C|Cs], Open0, Max0, Max) :-
+    (   ( C == 0'( ; C == 0'[ ; C == 0'{ )
     ->  Open is Open0 + 1,
-        Max is max(Max0, Open)
-    ;   memberchk(C, `)]}`)
+        Max1 is max(Max0, Open)
+    ;   ( C == 0') ; C == 0'] ; C == 0'} )
     ->  Open is max(0, Open0 - 1),
-        Max = Max0
+        Max1 = Max0
     ;   Open = Open0,
-        Max = Max0
-    ).
+        Max1 = Max0
+    ),
+    bracket_depth(Cs, Open, Max1, Max).
 
 %   depth_within(+Term, +Max)
 %
