@@ -1,0 +1,97 @@
+#pragma once
+// The top-level sense-think-act cycle (manual §3.1, LANGUAGE.md "The cycle"):
+// roll forward when the projector must, put pending exogenous events into
+// the history, compute one step (final / trans / failed / interrupted) and
+// act on it. Prolog computes; this class decides what happens next.
+#include <SWI-Prolog.h>
+
+#include <atomic>
+#include <deque>
+#include <mutex>
+#include <string>
+
+#include "cycle/cycle_control.hpp"
+#include "cycle/exog_queue.hpp"
+#include "cycle/run_status.hpp"
+#include "em/action_executor.hpp"
+#include "prolog/predicate.hpp"
+#include "prolog/step_interrupt.hpp"
+#include "trace/trace_writer.hpp"
+
+namespace indigologd::cycle {
+
+struct CycleOptions {
+    std::string controller;  // --controller: asserts controller(X), picks control(X)
+    std::string program;     // --program: run this program instead of main
+};
+
+class Cycle : public CycleControl {
+public:
+    // Construct and run on the thread that owns the Prolog engine.
+    Cycle(em::ActionExecutor& executor, trace::TraceWriter& trace, ExogQueue& queue);
+
+    // Runs the application's program to its end. Throws PrologError when
+    // the program cannot be started (no main, bad --program).
+    RunStatus run(const CycleOptions& options);
+
+    // Any thread (e.g. on SIGTERM): end the run cleanly as soon as possible,
+    // aborting the step being computed.
+    void request_stop();
+
+    void pause() override;
+    void resume() override;
+    CycleStatus status() const override;
+
+private:
+    enum class StepKind { final, trans, failed, interrupted };
+
+    bool iterate(RunStatus& status);
+    void roll_forward(const prolog::Predicate& condition);
+    void absorb_exogenous_events();
+    StepKind compute_step(term_t next_program, term_t next_history);
+    bool act(term_t next_program, term_t next_history, RunStatus& status);
+    void execute_domain_action(term_t action, term_t history_with_action, term_t next_history);
+    // as_given: the --program text when there is one; else proc(main, _).
+    void start_main_program(bool as_given);
+    void wait_for_exogenous_event();
+    void hold_while_paused();
+    void snapshot(term_t history);
+    void drop_from_history(term_t history, const char* request, term_t out);
+    void note_action(const std::string& text, long count = 1);
+    bool stop_requested() const { return stop_.load(); }
+
+    em::ActionExecutor& executor_;
+    trace::TraceWriter& trace_;
+    ExogQueue& queue_;
+    prolog::StepInterrupt interrupt_;
+    CycleOptions options_;
+
+    term_t program_ = 0;  // live between steps, never copied: see iterate()
+    term_t history_ = 0;
+
+    std::atomic<bool> stop_{false};
+    std::atomic<bool> paused_{false};
+    std::atomic<bool> waiting_{false};
+    std::atomic<long> history_length_{0};
+    mutable std::mutex recent_mutex_;
+    std::deque<std::string> recent_actions_;
+
+    const prolog::Predicate final_{"transfinal", "final", 2};
+    const prolog::Predicate trans_{"transfinal", "trans", 4};
+    const prolog::Predicate initialize_db_{"projector", "initializeDB", 0};
+    const prolog::Predicate finalize_db_{"projector", "finalizeDB", 0};
+    const prolog::Predicate must_roll_{"projector", "must_roll", 1};
+    const prolog::Predicate can_roll_{"projector", "can_roll", 1};
+    const prolog::Predicate roll_db_{"projector", "roll_db", 2};
+    const prolog::Predicate handle_sensing_{"projector", "handle_sensing", 4};
+    const prolog::Predicate sensing_{"projector", "sensing", 2};
+    const prolog::Predicate system_action_{"projector", "system_action", 1};
+    const prolog::Predicate debug_snapshot_{"projector", "debug_snapshot", 2};
+    const prolog::Predicate main_program_{"indigologd", "main_program", 3};
+    const prolog::Predicate history_without_{"indigologd", "history_without", 3};
+    const prolog::Predicate action_route_{"execution_info", "action_route", 3};
+    const prolog::Predicate sensing_value_{"execution_info", "sensing_value", 3};
+    const prolog::Predicate exog_from_code_{"execution_info", "exog_from_code", 2};
+};
+
+}  // namespace indigologd::cycle

@@ -1,0 +1,27 @@
+#pragma once
+// What the exogenous port (and anything else outside the cycle) may ask of
+// the running cycle besides queueing events.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace indigologd::cycle {
+
+struct CycleStatus {
+    long history_length = 0;                 // actions in the history, rolled ones included
+    std::vector<std::string> last_actions;   // most recent first
+    std::size_t pending_events = 0;          // queued, not yet in the history
+    bool computing_step = false;             // a trans/final step is being computed
+    bool paused = false;
+    bool waiting = false;                    // blocked in `wait` for an exogenous action
+};
+
+class CycleControl {
+public:
+    virtual ~CycleControl() = default;
+    virtual void pause() = 0;    // before the next step (the daemon's break_exec)
+    virtual void resume() = 0;
+    virtual CycleStatus status() const = 0;
+};
+
+}  // namespace indigologd::cycle

@@ -1,0 +1,44 @@
+#pragma once
+// The one queue of exogenous events (the port, devices, the internal device),
+// in arrival order. A push while a step is being computed interrupts it.
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <mutex>
+#include <vector>
+
+#include "em/exog_sink.hpp"
+#include "prolog/step_interrupt.hpp"
+
+namespace indigologd::cycle {
+
+class ExogQueue : public em::ExogSink {
+public:
+    void push(em::ExogEvent event) override;
+
+    // Cycle thread: all pending events, oldest first.
+    std::vector<em::ExogEvent> take_all();
+    std::size_t size() const;
+
+    // Starts an interruptible step unless events are already waiting (then
+    // false: absorb them first). Together with push() under one lock, no
+    // event can slip in between "nothing pending" and "step running".
+    bool begin_step(prolog::StepInterrupt& interrupt);
+    void end_step(prolog::StepInterrupt& interrupt);
+
+    // Blocks until an event is pending or `stop()` is true (re-checked on notify()).
+    void wait_for_event(const std::function<bool()>& stop);
+    // Blocks while `hold()` is true.
+    void wait_while(const std::function<bool()>& hold);
+    // Wakes every waiter so it re-checks its condition, and aborts the step
+    // being computed when `abort_step` (a stop request, say).
+    void notify(bool abort_step = false);
+
+private:
+    mutable std::mutex mutex_;
+    std::condition_variable changed_;
+    std::deque<em::ExogEvent> events_;
+    prolog::StepInterrupt* running_step_ = nullptr;
+};
+
+}  // namespace indigologd::cycle

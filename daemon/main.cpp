@@ -1,0 +1,187 @@
+// indigologd: runs an IndiGolog application online. CLI11 -> options -> run.
+#include <SWI-Prolog.h>
+#include <pthread.h>
+#include <signal.h>
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <iostream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "cycle/cycle.hpp"
+#include "cycle/exog_queue.hpp"
+#include "em/internal_device.hpp"
+#include "log/log.hpp"
+#include "prolog/frame.hpp"
+#include "prolog/predicate.hpp"
+#include "prolog/prolog_error.hpp"
+#include "prolog/runtime.hpp"
+#include "trace/trace_writer.hpp"
+
+namespace {
+
+using namespace indigologd;
+
+constexpr int kExitUsage = 2;  // bad usage or load error
+constexpr int kExitFault = 3;  // runtime fault
+
+struct Options {
+    std::vector<std::string> files;
+    cycle::CycleOptions cycle;
+    std::string projector;
+    std::string roll;
+    std::string sensing_script;
+    std::string trace_path;
+    std::string log_level = "info";
+};
+
+void add_options(CLI::App& app, Options& options) {
+    app.add_option("FILE", options.files,
+                   "Application files: a legacy main file, or a domain file defining proc(main, P)")
+        ->required()
+        ->check(CLI::ExistingFile);
+
+    const char* program = "Program";
+    app.add_option("--controller", options.cycle.controller,
+                   "Controller to run: asserts controller(X) (legacy main files), "
+                   "or runs proc(control(X), P) of the newer generation")
+        ->group(program);
+    app.add_option("--program", options.cycle.program,
+                   "Run this program term instead of the application's main")
+        ->group(program);
+    app.add_option("--projector", options.projector, "Projector: bat or know (default: bat)")
+        ->check(CLI::IsMember({"bat", "know"}))
+        ->group(program);
+    app.add_option("--roll", options.roll,
+                   "Progression: L,M,N (may roll past L actions, must past M, keep N) or off "
+                   "(default: the domain's roll_parameters/3, else indigologd's own policy)")
+        ->group(program);
+
+    app.add_option("--sensing", options.sensing_script,
+                   "Sensing outcomes for the internal device: `Action Outcome` per line")
+        ->check(CLI::ExistingFile)
+        ->group("Devices");
+
+    const char* output = "Output";
+    app.add_option("--trace", options.trace_path, "Write the trace (JSON lines) to FILE; - for stdout")
+        ->group(output);
+    app.add_option("--log-level", options.log_level, "Logging on stderr: error, warn, info, debug")
+        ->check(CLI::IsMember({"error", "warn", "info", "debug"}))
+        ->capture_default_str()
+        ->group(output);
+}
+
+// "L,M,N" -> roll(L,M,N); "off" -> off.
+std::string roll_policy_term(const std::string& text) {
+    if (text == "off" || text == "default") return text;
+    int l = 0, m = 0, n = 0;
+    char tail = 0;
+    if (std::sscanf(text.c_str(), "%d,%d,%d%c", &l, &m, &n, &tail) != 3 || l < 0 || m < l || n < 0)
+        throw CLI::ValidationError("--roll", "expected L,M,N with 0 <= L <= M and N >= 0, or off");
+    return "roll(" + std::to_string(l) + "," + std::to_string(m) + "," + std::to_string(n) + ")";
+}
+
+void call_projector(const char* predicate, const std::string& argument_text) {
+    prolog::Frame frame;
+    prolog::Predicate target("projector", predicate, 1);
+    term_t args = PL_new_term_refs(1);
+    if (!PL_chars_to_term(argument_text.c_str(), args) || !target.call(args))
+        throw prolog::PrologError(std::string("projector:") + predicate + "(" + argument_text +
+                                  ") failed");
+}
+
+// SIGINT and SIGTERM are taken by one thread with sigwait (blocked everywhere
+// else, before any thread starts), which asks the cycle to stop cleanly.
+std::atomic<cycle::Cycle*> g_running_cycle{nullptr};
+std::atomic<bool> g_stop_before_run{false};
+
+sigset_t stop_signals() {
+    sigset_t set;
+    sigemptyset(&set);
+    sigaddset(&set, SIGINT);
+    sigaddset(&set, SIGTERM);
+    return set;
+}
+
+void watch_stop_signals() {
+    sigset_t set = stop_signals();
+    pthread_sigmask(SIG_BLOCK, &set, nullptr);
+    std::thread([set] {
+        for (;;) {
+            int sig = 0;
+            if (sigwait(&set, &sig) != 0) continue;
+            log::info("indigologd") << "received " << (sig == SIGINT ? "SIGINT" : "SIGTERM")
+                                    << ": ending the run";
+            g_stop_before_run = true;
+            if (cycle::Cycle* running = g_running_cycle.load()) running->request_stop();
+        }
+    }).detach();
+}
+
+int run(const Options& options, const char* argv0) {
+    log::Level level = log::Level::info;
+    log::parse_level(options.log_level, level);
+    log::set_level(level);
+
+    try {
+        prolog::Runtime::initialize(argv0);
+        if (!options.projector.empty()) call_projector("set_projector", options.projector);
+        prolog::Runtime::load_user_files(options.files);
+        if (!options.roll.empty()) call_projector("set_roll_policy", roll_policy_term(options.roll));
+    } catch (const prolog::PrologError& error) {
+        log::error("load") << error.what();
+        return kExitUsage;
+    } catch (const CLI::ValidationError& error) {
+        log::error("usage") << error.what();
+        return kExitUsage;
+    }
+
+    std::unique_ptr<trace::TraceWriter> trace;
+    em::InternalDevice internal;
+    try {
+        trace = std::make_unique<trace::TraceWriter>(options.trace_path);
+        if (!options.sensing_script.empty()) internal.load_script(options.sensing_script);
+    } catch (const std::exception& error) {
+        log::error("usage") << error.what();
+        return kExitUsage;
+    }
+
+    cycle::ExogQueue queue;
+    cycle::Cycle cycle(internal, *trace, queue);
+    g_running_cycle = &cycle;
+    if (g_stop_before_run) cycle.request_stop();
+    int code;
+    try {
+        code = cycle::exit_code(cycle.run(options.cycle));
+    } catch (const prolog::PrologError& error) {
+        log::error("program") << error.what();
+        code = kExitUsage;
+    } catch (const std::exception& error) {
+        log::error("indigologd") << error.what();
+        code = kExitFault;
+    }
+    g_running_cycle = nullptr;
+    return code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"indigologd: runs IndiGolog agent programs online against devices"};
+    app.set_version_flag("--version", std::string("indigologd ") + INDIGOLOGD_VERSION);
+    Options options;
+    add_options(app, options);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& error) {
+        int code = app.exit(error);
+        return code == 0 ? 0 : kExitUsage;
+    }
+    watch_stop_signals();
+    int code = run(options, argv[0]);
+    std::fflush(stdout);
+    if (prolog::Runtime::initialized()) PL_cleanup(code);
+    return code;
+}

@@ -1,0 +1,69 @@
+#include "prolog/runtime.hpp"
+
+#include <SWI-Prolog.h>
+
+#include <cstdlib>
+
+#include "prolog/frame.hpp"
+#include "prolog/predicate.hpp"
+#include "prolog/prolog_error.hpp"
+#include "prolog/terms.hpp"
+
+namespace indigologd::prolog {
+
+namespace {
+bool g_initialized = false;
+
+void consult_system_file(const std::string& path) {
+    Frame frame;
+    static const Predicate consult("user", "consult", 1);
+    term_t args = PL_new_term_refs(1);
+    PL_put_atom_chars(args, path.c_str());
+    if (!consult.call(args)) throw PrologError("cannot load " + path);
+}
+}  // namespace
+
+std::string Runtime::prolog_dir() {
+    if (const char* home = std::getenv("INDIGOLOGD_HOME"); home && *home)
+        return std::string(home) + "/prolog";
+    return INDIGOLOGD_PROLOG_DIR;
+}
+
+void Runtime::initialize(const std::string& argv0) {
+    if (g_initialized) return;
+    std::string program = argv0.empty() ? "indigologd" : argv0;
+    // -q: no banner; --no-packs: a daemon does not pick up the user's packs.
+    const char* args[] = {program.c_str(), "-q", "--no-packs", nullptr};
+    if (!PL_initialise(3, const_cast<char**>(args)))
+        throw PrologError("cannot initialise the embedded SWI-Prolog");
+    g_initialized = true;
+    consult_system_file(prolog_dir() + "/indigologd.pl");
+}
+
+bool Runtime::initialized() { return g_initialized; }
+
+void Runtime::load_user_files(const std::vector<std::string>& files) {
+    Frame frame;
+    static const Predicate load("indigologd", "load_application", 2);
+    term_t args = PL_new_term_refs(2);
+    term_t list = PL_new_term_ref();
+    PL_put_nil(list);
+    for (auto it = files.rbegin(); it != files.rend(); ++it) {
+        term_t head = PL_new_term_ref();
+        PL_put_atom_chars(head, it->c_str());
+        cons(list, head, list);
+    }
+    put(args, list);
+    if (!load.call(args)) throw PrologError("loading failed");
+    // args+1 is a list of error texts; empty when all went well.
+    term_t tail = PL_copy_term_ref(args + 1);
+    term_t head = PL_new_term_ref();
+    std::string report;
+    while (PL_get_list(tail, head, tail)) {
+        if (!report.empty()) report += "\n";
+        report += text_of(head, false);
+    }
+    if (!report.empty()) throw PrologError(report);
+}
+
+}  // namespace indigologd::prolog

@@ -1,0 +1,124 @@
+:- module(indigologd,
+          [ load_application/2,       % +Files, -Errors
+            main_program/3,           % +Controller, +Program, -E
+            message_text/2,           % +Message, -Text
+            history_without/3         % +History, +Action, -History1
+          ]).
+/** <module> The daemon's entry into Prolog
+
+indigologd loads this file into its embedded engine before anything else.
+It brings in the language (transfinal), the projector interface and the
+execution information, and gives the C++ cycle the few helpers it needs to
+load an application and pick the program to run. The cycle itself is C++.
+*/
+
+:- use_module(library(lists)).
+:- use_module(transfinal/transfinal, []).
+:- use_module(eval/projector, []).
+:- use_module(em/execution_info, []).
+
+:- dynamic collecting_load_errors/0.
+
+%!  load_application(+Files:list, -Errors:list(string)) is det.
+%
+%   Consults Files into module `user`, in order. Errors is the text of
+%   every error Prolog reported while loading (syntax errors with
+%   file:line, exceptions in directives, missing files), in the order they
+%   were reported. Warnings are printed as usual and are not errors.
+load_application(Files, Errors) :-
+    must_be(list, Files),
+    nb_setval(indigologd_load_errors, []),
+    setup_call_cleanup(
+        assertz(collecting_load_errors),
+        maplist(load_user_file, Files),
+        retractall(collecting_load_errors)),
+    nb_getval(indigologd_load_errors, Reversed),
+    reverse(Reversed, Errors).
+
+load_user_file(File) :-
+    catch(user:consult(File), Error, note_load_error(Error)).
+
+note_load_error(Error) :-
+    message_text(Error, Text),
+    remember_load_error(Text).
+
+remember_load_error(Text) :-
+    nb_getval(indigologd_load_errors, Seen),
+    nb_setval(indigologd_load_errors, [Text|Seen]).
+
+:- multifile user:message_hook/3.
+% While loading, errors are collected (and so not printed twice): the C++
+% side reports them and exits with the load-error status.
+user:message_hook(Message, error, _Lines) :-
+    collecting_load_errors,
+    message_text(Message, Text),
+    remember_load_error(Text).
+
+%!  message_text(+Message, -Text:string) is det.
+%
+%   Text is what print_message/2 would print for Message (an exception or
+%   a message term), without the "ERROR: " prefix; the writeq text of
+%   Message when Prolog has no translation for it.
+message_text(Message, Text) :-
+    catch(translated_message(Message, Text), _, fail),
+    !.
+message_text(Message, Text) :-
+    format(string(Text), "~q", [Message]).
+
+translated_message(Message, Text) :-
+    message_to_codes(Message, Codes),
+    string_codes(Text0, Codes),
+    split_string(Text0, "", "\n ", [Text]).
+
+message_to_codes(Message, Codes) :-
+    '$messages':translate_message(Message, Lines, []),
+    with_output_to(codes(Codes), print_message_lines(current_output, '', Lines)).
+
+%!  main_program(+Controller, +Program, -E) is det.
+%
+%   E is the program the daemon runs. Program, when not '', is the text
+%   of a program given on the command line. Otherwise, with a Controller
+%   text other than '', `controller(C)` is asserted in `user` (legacy
+%   files choose their main with it) and E is `proc(control(C), E)` of the
+%   newer generation when the domain has one, else `proc(main, E)`.
+%   Without either, E is the body of `proc(main, E)`. Raises an
+%   existence error when the domain has no such program.
+main_program(_, Program, E) :-
+    Program \== '',
+    !,
+    term_string(E, Program).
+main_program(Controller, '', E) :-
+    Controller \== '',
+    !,
+    term_string(C, Controller),
+    select_controller(C),
+    (   user_proc(control(C), E0)
+    ->  E = E0
+    ;   main_proc(E)
+    ).
+main_program('', '', E) :-
+    main_proc(E).
+
+select_controller(C) :-
+    catch(dynamic(user:controller/1), error(permission_error(_, _, _), _), true),
+    catch(retractall(user:controller(_)), error(permission_error(_, _, _), _), true),
+    assertz(user:controller(C)).
+
+main_proc(E) :-
+    (   user_proc(main, E0)
+    ->  E = E0
+    ;   existence_error(procedure, proc(main, '_'))
+    ).
+
+user_proc(Name, Body) :-
+    current_predicate(user:proc/2),
+    user:proc(Name, Body),
+    !.
+
+%!  history_without(+History, +Action, -History1) is det.
+%
+%   History1 is History with every occurrence of Action removed: the cycle
+%   drops a handled `debug` or `pause` request so that its system
+%   interrupt does not fire again.
+history_without(History, Action, History1) :-
+    exclude(==(Action), History, History1).

@@ -1,0 +1,3 @@
+prim_action(step).
+% broken on the next line
+poss(step, true.

@@ -1,0 +1,17 @@
+% A tiny legacy-syntax domain for the command-line tests.
+:- dynamic controller/1.
+prim_fluent(door).
+initially(door, closed).
+prim_action(step).
+prim_action(go_home).
+prim_action(peek).
+poss(step, true).
+poss(go_home, true).
+poss(peek, true).
+senses(peek, door).
+
+proc(main, mainControl(N)) :- controller(N), !.
+proc(main, mainControl(1)).
+proc(mainControl(1), [step, go_home]).
+proc(mainControl(2), [go_home]).
+proc(control(twice), [step, step]).

@@ -1,0 +1,222 @@
+// The engine layer: queries, frames, exceptions turned into C++ errors, the
+// engine still usable after an error, loading errors with file:line, and the
+// step interrupt (including a stale signal after its step ended).
+#include <gtest/gtest.h>
+
+#include <SWI-Prolog.h>
+
+#include <chrono>
+#include <thread>
+
+#include "../support/prolog_environment.hpp"
+#include "prolog/frame.hpp"
+#include "prolog/predicate.hpp"
+#include "prolog/prolog_error.hpp"
+#include "prolog/runtime.hpp"
+#include "prolog/step_interrupt.hpp"
+#include "prolog/terms.hpp"
+#include "prolog/thread_engine.hpp"
+
+using namespace indigologd;
+using indigologd::testing::source_path;
+
+namespace {
+
+::testing::Environment* const prolog_env =
+    ::testing::AddGlobalTestEnvironment(new indigologd::testing::PrologEnvironment(
+        {source_path("tests/unit/prolog/engine_fixture.pl")}));
+
+bool call_text(const char* goal_text) {
+    prolog::Frame frame;
+    static const prolog::Predicate call("user", "call", 1);
+    term_t goal = PL_new_term_ref();
+    prolog::parse_term(goal_text, goal);
+    return call.call(goal);
+}
+
+}  // namespace
+
+TEST(Predicate, SucceedsAndKeepsBindings) {
+    prolog::Frame frame;
+    prolog::Predicate length("user", "length", 2);
+    term_t args = PL_new_term_refs(2);
+    prolog::parse_term("[a,b,c]", args);
+    ASSERT_TRUE(length.call(args));
+    int n = 0;
+    ASSERT_TRUE(PL_get_integer(args + 1, &n));
+    EXPECT_EQ(n, 3);
+}
+
+TEST(Predicate, FailsWithoutException) {
+    EXPECT_FALSE(call_text("member(z, [a,b])"));
+    EXPECT_EQ(PL_exception(0), 0u);
+}
+
+TEST(Predicate, ExceptionBecomesPrologErrorWithMessage) {
+    try {
+        call_text("atom_length(_, _)");
+        FAIL() << "expected a PrologError";
+    } catch (const prolog::PrologError& error) {
+        EXPECT_FALSE(error.interrupted());
+        EXPECT_NE(std::string(error.what()).find("not sufficiently instantiated"), std::string::npos)
+            << error.what();
+    }
+    EXPECT_EQ(PL_exception(0), 0u) << "the exception must be cleared";
+}
+
+TEST(Predicate, EngineReusableAfterErrors) {
+    for (int i = 0; i < 100; ++i) {
+        EXPECT_THROW(call_text("throw(my_error(i))"), prolog::PrologError);
+        EXPECT_TRUE(call_text("fixture_fact(2)"));
+    }
+}
+
+TEST(Predicate, UserExceptionTermIsInTheMessage) {
+    try {
+        call_text("throw(my_error(42))");
+        FAIL();
+    } catch (const prolog::PrologError& error) {
+        EXPECT_NE(std::string(error.what()).find("my_error(42)"), std::string::npos) << error.what();
+    }
+}
+
+TEST(Frame, DiscardUndoesBindings) {
+    term_t outer = PL_new_term_ref();
+    {
+        prolog::Frame frame;
+        term_t value = PL_new_term_ref();
+        PL_put_atom_chars(value, "bound");
+        ASSERT_TRUE(PL_unify(outer, value));
+        EXPECT_FALSE(PL_is_variable(outer));
+    }
+    EXPECT_TRUE(PL_is_variable(outer));
+}
+
+TEST(Frame, KeepRetainsBindings) {
+    term_t outer = PL_new_term_ref();
+    {
+        prolog::Frame frame;
+        frame.keep();
+        term_t value = PL_new_term_ref();
+        PL_put_atom_chars(value, "kept");
+        ASSERT_TRUE(PL_unify(outer, value));
+    }
+    EXPECT_EQ(prolog::text_of(outer), "kept");
+}
+
+TEST(Terms, ParseAndPrintRoundTrip) {
+    prolog::Frame frame;
+    term_t t = PL_new_term_ref();
+    prolog::parse_term("go('New York', [1, 2.5], \"s\")", t);
+    EXPECT_EQ(prolog::text_of(t), "go('New York',[1,2.5],\"s\")");
+    int arity = 0;
+    EXPECT_EQ(prolog::functor_name(t, &arity), "go");
+    EXPECT_EQ(arity, 3);
+}
+
+TEST(Terms, SyntaxErrorIsReported) {
+    prolog::Frame frame;
+    term_t t = PL_new_term_ref();
+    EXPECT_THROW(prolog::parse_term("foo(", t), prolog::PrologError);
+    EXPECT_EQ(PL_exception(0), 0u);
+    prolog::parse_term("ok", t);  // and the engine goes on
+    EXPECT_EQ(prolog::text_of(t), "ok");
+}
+
+TEST(Loading, SyntaxErrorNamesFileAndLine) {
+    try {
+        prolog::Runtime::load_user_files({source_path("tests/unit/prolog/syntax_error_fixture.pl")});
+        FAIL() << "expected a load error";
+    } catch (const prolog::PrologError& error) {
+        std::string text = error.what();
+        EXPECT_NE(text.find("syntax_error_fixture.pl:4"), std::string::npos) << text;
+        EXPECT_NE(text.find("yntax error"), std::string::npos) << text;
+    }
+    EXPECT_TRUE(call_text("fixture_fact(1)")) << "earlier files stay loaded";
+}
+
+TEST(Loading, MissingFileIsAnError) {
+    EXPECT_THROW(prolog::Runtime::load_user_files({"/nonexistent/domain.pl"}), prolog::PrologError);
+}
+
+TEST(ThreadEngine, OtherThreadsQueryWithTheirOwnEngine) {
+    bool found = false;
+    std::thread worker([&] {
+        prolog::ThreadEngine engine;
+        found = call_text("fixture_fact(3)");
+    });
+    worker.join();
+    EXPECT_TRUE(found);
+}
+
+// One StepInterrupt per process: the handler is installed once.
+prolog::StepInterrupt& step_interrupt() {
+    static prolog::StepInterrupt interrupt;
+    return interrupt;
+}
+
+TEST(StepInterrupt, AbortsTheRunningStep) {
+    auto& interrupt = step_interrupt();
+    interrupt.begin_step();
+    std::thread raiser([&] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        interrupt.raise();
+    });
+    bool interrupted = false;
+    try {
+        call_text("spin_forever");
+    } catch (const prolog::PrologError& error) {
+        interrupted = error.interrupted();
+    }
+    interrupt.end_step();
+    raiser.join();
+    EXPECT_TRUE(interrupted);
+    EXPECT_TRUE(call_text("fixture_fact(1)"));
+}
+
+TEST(StepInterrupt, InterruptsBlockingSleep) {
+    auto& interrupt = step_interrupt();
+    interrupt.begin_step();
+    std::thread raiser([&] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        interrupt.raise();
+    });
+    bool interrupted = false;
+    try {
+        call_text("sleep(30)");
+    } catch (const prolog::PrologError& error) {
+        interrupted = error.interrupted();
+    }
+    interrupt.end_step();
+    raiser.join();
+    EXPECT_TRUE(interrupted);
+}
+
+TEST(StepInterrupt, NoStepNoSignal) {
+    auto& interrupt = step_interrupt();
+    EXPECT_FALSE(interrupt.raise());
+    EXPECT_TRUE(call_text("fixture_fact(1)"));
+}
+
+TEST(StepInterrupt, StaleSignalDoesNotAbortLaterQueries) {
+    auto& interrupt = step_interrupt();
+    // The signal is raised while step 1 runs, but step 1 ends before the
+    // engine runs Prolog again: it is delivered during later queries.
+    interrupt.begin_step();
+    ASSERT_TRUE(interrupt.raise());
+    interrupt.end_step();
+    EXPECT_NO_THROW(EXPECT_TRUE(call_text("fixture_fact(1)")));  // bookkeeping, not a step
+    interrupt.begin_step();                                    // the next step
+    EXPECT_NO_THROW(EXPECT_TRUE(call_text("count_to(100000)")));
+    interrupt.end_step();
+}
+
+TEST(StepInterrupt, EachStepHasItsOwnGeneration) {
+    auto& interrupt = step_interrupt();
+    auto before = interrupt.generation();
+    interrupt.begin_step();
+    interrupt.end_step();
+    interrupt.begin_step();
+    interrupt.end_step();
+    EXPECT_EQ(interrupt.generation(), before + 2);
+}
