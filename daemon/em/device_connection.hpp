@@ -1,0 +1,64 @@
+#pragma once
+// One device manager's TCP connection, in the shape of Asio's chat server:
+// it owns its socket and read buffer, runs an async read loop that frames the
+// bytes (FrameDecoder) and hands each complete message to its owner, and
+// sends queued frames one at a time. Its lifetime is held by the pending
+// asynchronous operations (shared_from_this). All handlers run on the
+// io_context's thread; send() may be called from any thread.
+#include <boost/asio.hpp>
+
+#include <array>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "em/frame_decoder.hpp"
+#include "em/framing.hpp"
+
+namespace indigologd::em {
+
+class DeviceConnection : public std::enable_shared_from_this<DeviceConnection> {
+public:
+    using Pointer = std::shared_ptr<DeviceConnection>;
+    struct Handlers {
+        std::function<void(const Pointer&, const Message&)> on_message;
+        // Once per connection: end of file, a socket error, a fatal framing
+        // error or close(); `reason` says which.
+        std::function<void(const Pointer&, const std::string& reason)> on_closed;
+    };
+
+    DeviceConnection(boost::asio::ip::tcp::socket socket, FrameLimits limits, Handlers handlers);
+
+    void start();
+    // Queues `message` in the connection's framing (see prefer_framing).
+    void send(const Message& message);
+    void close(const std::string& reason);
+
+    // The framing to write in until the device's own bytes show its framing.
+    void prefer_framing(Framing framing);
+    // For log lines: the device name once bound, else the peer address.
+    // label() is for the io thread (handlers).
+    void set_label(const std::string& label);
+    std::string label() const;
+    long bad_frames() const { return bad_frames_; }
+
+private:
+    void read_more();
+    void handle_bytes(std::size_t n);
+    void write_next();
+    void closed(const std::string& reason);
+    Framing write_framing() const;
+
+    boost::asio::ip::tcp::socket socket_;
+    FrameDecoder decoder_;
+    Handlers handlers_;
+    std::array<char, 16 * 1024> read_buffer_{};
+    std::deque<std::string> write_queue_;
+    Framing preferred_ = Framing::legacy_term;
+    std::string label_;
+    long bad_frames_ = 0;
+    bool closed_ = false;
+};
+
+}  // namespace indigologd::em

@@ -1,0 +1,133 @@
+#pragma once
+// The environment manager (manual §3.2): the daemon's hands and eyes. It
+// listens on a loopback port, starts the device managers the application
+// asks for, binds each to the next connection (or to a JSON hello), numbers
+// the actions it is asked to execute, routes each to its device, and waits
+// for the sensing message with that number. Devices' exogenous codes go to
+// the ExogSink it is given. Sockets live on one io_context thread of its
+// own; execute() blocks only its caller.
+//
+// Routing: device "internal" goes to the internal executor (the embedded
+// device); a device started here goes over TCP; any other name fails with a
+// logged error. A device that dies fails its pending action and, fast, every
+// later one.
+#include <chrono>
+#include <condition_variable>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "em/action_executor.hpp"
+#include "em/device_spec.hpp"
+#include "em/exog_sink.hpp"
+#include "em/framing.hpp"
+
+namespace indigologd::em {
+
+class DeviceConnection;
+class DeviceProcess;
+
+struct EnvironmentManagerConfig {
+    std::string host = "127.0.0.1";  // where the EM listens; devices get it on their command line
+    unsigned short port = 0;         // 0: any free port (see EnvironmentManager::port())
+    // How long execute() waits for an action's sensing message before the
+    // action fails. Zero or less: wait for as long as the device lives.
+    std::chrono::milliseconds action_timeout{30000};
+    // How long start_device() waits for a started device to connect.
+    std::chrono::milliseconds connect_timeout{10000};
+    // At shutdown: how long devices get to close after `terminate`, and
+    // their processes after SIGTERM, before SIGKILL.
+    std::chrono::milliseconds terminate_grace{1000};
+    FrameLimits limits;
+    // Children read our stdin (the simulator asks a person for outcomes).
+    bool children_inherit_stdin = false;
+    std::string internal_device = "internal";
+};
+
+struct DeviceEvent {
+    enum class Kind { started, connected, died, terminated };
+    Kind kind = Kind::started;
+    std::string device;
+    std::string detail;  // the command, the peer, the cause of death
+};
+const char* device_event_name(DeviceEvent::Kind kind);
+
+class EnvironmentManager : public ActionExecutor {
+public:
+    // Called on EM threads (or the caller of start_device/shutdown) with the
+    // EM's lock held, so events come in the order they happened (a death
+    // before the failure it causes): must be quick and must not call back
+    // into the EM.
+    using EventCallback = std::function<void(const DeviceEvent&)>;
+
+    // Binds and starts listening (throws std::runtime_error when it cannot).
+    // `internal` executes actions routed to config.internal_device (may be
+    // null: they fail); `sink` receives devices' exogenous codes (may be
+    // null: they are logged and dropped). Both must outlive the EM.
+    EnvironmentManager(EnvironmentManagerConfig config, ActionExecutor* internal, ExogSink* sink,
+                       EventCallback on_event = {});
+    ~EnvironmentManager() override;
+    EnvironmentManager(const EnvironmentManager&) = delete;
+    EnvironmentManager& operator=(const EnvironmentManager&) = delete;
+
+    unsigned short port() const { return port_; }
+    const std::string& host() const { return config_.host; }
+
+    // Starts the device (spec.command through /bin/sh, the EM address on
+    // its command line; or, with no command, just awaits it) and waits until
+    // it connects. False, logged, when it cannot start, exits first or does
+    // not connect in time; its actions then fail. Devices are started one
+    // at a time so that connection order binds them unambiguously.
+    bool start_device(const DeviceSpec& spec);
+
+    ActionOutcome execute(const ActionOrder& order) override;
+
+    // Devices known (started, connected, or dead), by name.
+    std::vector<std::string> device_names() const;
+    bool device_alive(const std::string& name) const;
+
+    // Sends `terminate` to every device, waits for them to close, stops and
+    // reaps their processes, fails what is pending. Idempotent.
+    void shutdown();
+
+private:
+    struct Device;
+    struct Pending;
+
+    void accept_next();
+    void on_accepted(std::shared_ptr<DeviceConnection> connection);
+    void on_message(const std::shared_ptr<DeviceConnection>& connection, const Message& message);
+    void on_closed(const std::shared_ptr<DeviceConnection>& connection, const std::string& reason);
+    void on_hello(const std::shared_ptr<DeviceConnection>& connection, const std::string& name);
+    void bind_locked(Device& device, const std::shared_ptr<DeviceConnection>& connection);
+    void mark_dead_locked(Device& device, const std::string& reason);
+    Device* device_of_locked(const std::shared_ptr<DeviceConnection>& connection);
+    void watch_processes();
+    void emit_locked(const DeviceEvent& event);
+    ActionOutcome failed(long number, const std::string& device);
+
+    EnvironmentManagerConfig config_;
+    ActionExecutor* internal_;
+    ExogSink* sink_;
+    EventCallback on_event_;
+
+    struct Io;  // io_context, acceptor, timer: Boost kept out of this header
+    std::unique_ptr<Io> io_;
+    unsigned short port_ = 0;
+    std::thread io_thread_;
+
+    mutable std::mutex mutex_;
+    std::condition_variable changed_;  // a device connected or died, an outcome arrived
+    std::map<std::string, std::unique_ptr<Device>> devices_;
+    std::vector<std::string> awaiting_;  // started, not yet connected, in start order
+    std::vector<std::shared_ptr<DeviceConnection>> unbound_;
+    std::map<long, Pending> pending_;
+    long next_number_ = 0;
+    bool shut_down_ = false;
+};
+
+}  // namespace indigologd::em
