@@ -11,7 +11,9 @@
 #include <vector>
 
 #include "cycle/cycle.hpp"
+#include "cycle/exog_port_handler.hpp"
 #include "cycle/exog_queue.hpp"
+#include "em/exog_server.hpp"
 #include "em/internal_device.hpp"
 #include "log/log.hpp"
 #include "prolog/frame.hpp"
@@ -35,6 +37,7 @@ struct Options {
     std::string sensing_script;
     std::string trace_path;
     std::string log_level = "info";
+    int exog_port = -1;  // off unless given
 };
 
 void add_options(CLI::App& app, Options& options) {
@@ -63,6 +66,12 @@ void add_options(CLI::App& app, Options& options) {
                    "Sensing outcomes for the internal device: `Action Outcome` per line")
         ->check(CLI::ExistingFile)
         ->group("Devices");
+
+    app.add_option("--exog-port", options.exog_port,
+                   "Exogenous-event port on 127.0.0.1 for nc and scripts (PROTOCOL.md §2); "
+                   "0 picks a free port, logged at start (default: off)")
+        ->check(CLI::Range(0, 65535))
+        ->group("Exogenous events");
 
     const char* output = "Output";
     app.add_option("--trace", options.trace_path, "Write the trace (JSON lines) to FILE; - for stdout")
@@ -150,6 +159,22 @@ int run(const Options& options, const char* argv0) {
 
     cycle::ExogQueue queue;
     cycle::Cycle cycle(internal, *trace, queue);
+    // The port's handler reads lines with Prolog on the port's own thread; both
+    // go before the cycle's run returns, so that Prolog is never used after it.
+    std::unique_ptr<cycle::ExogPortHandler> exog_handler;
+    std::unique_ptr<em::ExogServer> exog_server;
+    if (options.exog_port >= 0) {
+        em::ExogServerConfig config;
+        config.port = static_cast<unsigned short>(options.exog_port);
+        exog_handler = std::make_unique<cycle::ExogPortHandler>(queue, cycle, prolog::Runtime::prolog_dir());
+        exog_server = std::make_unique<em::ExogServer>(config, *exog_handler);
+        try {
+            exog_server->start();
+        } catch (const std::exception& error) {
+            log::error("exog") << "cannot listen on port " << options.exog_port << ": " << error.what();
+            return kExitUsage;
+        }
+    }
     g_running_cycle = &cycle;
     if (g_stop_before_run) cycle.request_stop();
     int code;
@@ -163,6 +188,7 @@ int run(const Options& options, const char* argv0) {
         code = kExitFault;
     }
     g_running_cycle = nullptr;
+    if (exog_server) exog_server->stop();
     return code;
 }
 
