@@ -45,21 +45,28 @@ database too, so rolling never changes what a program does.
     db_val/2,             % Fluent, Value: progressed value ('$unknown' if forgotten)
     db_executed/1,        % an action rolled past
     db_sensed/2,          % Action, Outcome: last outcome of a rolled sensing action
-    db_last/1,            % the most recent action rolled past
     cached_val/4,         % Fluent, Length, History, Value
     policy/1,             % explicit roll policy (set_roll_policy/1)
-    fluent_key/2,         % Name, Arity of declared fluents (from clause heads)
+    effective_policy/1,   % the policy in force
+    defined/1,            % Name/Arity of a domain predicate that exists
+    fluent_key/3,         % Name, Arity, sure|check: declared fluents (from clause heads)
+    no_cache/0,           % cache/1 never succeeds
+    db_general/0,         % some db_val/2 fact has a non-ground fluent
     any_fluent_key/0,     % some declaration has a variable head: test every term
+    condition_form/3,     % Key, Condition, Form: how an atomic condition is evaluated
     initialized/0.
 
 %!  default_roll_policy(-Policy) is det.
 %
 %   The policy used when the domain gives no roll_parameters/3 and none
-%   was set: roll(10, 20, 1). The database may roll forward once the
-%   history is longer than 10 actions (idle time, `wait`), must once it is
-%   longer than 20, and keeps the last action. Regression then walks at
-%   most 21 actions per fluent, whatever the length of the run.
-default_roll_policy(roll(10, 20, 1)).
+%   was set: roll(0, 0, 0). The database is rolled forward through every
+%   action before the next step, so conditions are evaluated against the
+%   current database and a step costs the same at the 100th and at the
+%   100 000th action. Nothing a program can observe is lost: the executed
+%   actions (haveExecuted/1), the last sensing outcomes (sensed/3), the
+%   last action (interrupts_running) stay in the database, and search
+%   paths compare history positions (projector:history_position/2).
+default_roll_policy(roll(0, 0, 0)).
 
                  /*******************************
                  *        INITIALIZATION        *
@@ -75,9 +82,14 @@ initializeDB :-
     retractall(db_val(_, _)),
     retractall(db_executed(_)),
     retractall(db_sensed(_, _)),
-    retractall(db_last(_)),
+    flag(bat_last_stop, _, 0),
     retractall(cached_val(_, _, _, _)),
+    retractall(db_general),
+    index_domain,
     index_fluents,
+    update_policy,
+    retractall(condition_form(_, _, _)),
+    flag(bat_forms, _, 0),
     retractall(initialized),
     assertz(initialized).
 
@@ -94,24 +106,51 @@ ensure_initialized :-
 ensure_initialized :-
     initializeDB.
 
-index_fluents :-
-    retractall(fluent_key(_, _)),
-    retractall(any_fluent_key),
-    forall(fluent_decl_head(F), index_fluent(F)).
+% The domain predicates this module reads, looked up once: the domain is
+% loaded before initializeDB/0 is called.
+domain_predicates([ prim_fluent/1, fun_fluent/1, rel_fluent/1, initially/2,
+                    causes_val/4, causes_true/3, causes_false/3,
+                    senses/2, senses/5, forget/2, cache/1, proc/2 ]).
 
-fluent_decl_head(F) :-
+index_domain :-
+    retractall(defined(_)),
+    domain_predicates(PIs),
+    forall(( member(PI, PIs), current_predicate(user:PI) ),
+           assertz(defined(PI))).
+
+index_fluents :-
+    retractall(fluent_key(_, _, _)),
+    retractall(any_fluent_key),
+    forall(fluent_decl_clause(F, Body), index_fluent(F, Body)),
+    retractall(no_cache),
+    (   \+ ( defined(cache/1), clause(user:cache(_), Body), Body \== fail )
+    ->  assertz(no_cache)
+    ;   true
+    ).
+
+fluent_decl_clause(F, Body) :-
     member(Decl, [prim_fluent, fun_fluent, rel_fluent]),
     current_predicate(user:Decl/1),
     Head =.. [Decl, F],
-    clause(user:Head, _).
+    clause(user:Head, Body).
 
-index_fluent(F) :-
+index_fluent(F, _) :-
     var(F),
     !,
     ( any_fluent_key -> true ; assertz(any_fluent_key) ).
-index_fluent(F) :-
+index_fluent(F, Body) :-
     functor(F, N, A),
-    ( fluent_key(N, A) -> true ; assertz(fluent_key(N, A)) ).
+    (   Body == true,
+        F =.. [_|Args],
+        maplist(var, Args),
+        sort(Args, Set),
+        length(Set, A)
+    ->  retractall(fluent_key(N, A, _)),
+        assertz(fluent_key(N, A, sure))
+    ;   fluent_key(N, A, _)
+    ->  true
+    ;   assertz(fluent_key(N, A, check))
+    ).
 
                  /*******************************
                  *          CONDITIONS          *
@@ -159,17 +198,95 @@ holds(interrupts_running, H) :- !, \+ last_action(H, stop_interrupts).
 holds(haveExecuted(A), H) :- !, executed(A, H).
 holds(C, H) :- holds_atomic(C, H).
 
+% An atomic condition is a relational fluent, a proc abbreviation or a
+% Prolog goal; which one, and where the goal's fluents are, is worked out
+% once per form of condition (form/2) and kept.
 holds_atomic(C, H) :-
-    fluent(C),
-    !,
-    fluent_value(C, true, H).
-holds_atomic(C, H) :-
-    proc_abbreviation(C, Body),
-    !,
+    form(C, Form),
+    holds_form(Form, H).
+
+holds_form(fluent(F), H) :-
+    fluent_value(F, true, H).
+holds_form(proc(Body), H) :-
     holds(Body, H).
-holds_atomic(C, H) :-
-    subf(C, G, H),
+holds_form(goal(Steps, G), H) :-
+    run_steps(Steps, H),
     call(user:G).
+
+form(C, Form) :-
+    (   ground(C)
+    ->  term_hash(C, Key)
+    ;   variant_sha1(C, Key)
+    ),
+    (   condition_form(Key, C0, Form0),
+        C0 =@= C
+    ->  C0 = C,
+        Form = Form0
+    ;   new_form(C, Form),
+        remember_form(Key, C, Form)
+    ).
+
+% Conditions built from ever new values (counters, times) must not fill
+% memory: the table is emptied when it grows large.
+remember_form(Key, C, Form) :-
+    flag(bat_forms, N, N + 1),
+    (   N >= 50000
+    ->  retractall(condition_form(_, _, _)),
+        flag(bat_forms, _, 0)
+    ;   true
+    ),
+    assertz(condition_form(Key, C, Form)).
+
+new_form(C, fluent(C)) :-
+    fluent(C),
+    !.
+new_form(C, proc(Body)) :-
+    proc_abbreviation(C, Body),
+    !.
+new_form(C, goal(Steps, G)) :-
+    phrase(goal_steps(C, G), Steps).
+
+% goal_steps(+T, -T1)//: T1 is T with each subterm that may be a fluent
+% replaced by a variable the steps bind at evaluation time (innermost
+% first, left to right, as subf/3 does).
+goal_steps(T, T) -->
+    { \+ callable(T) },
+    !.
+goal_steps(T, V) -->
+    { atom(T) },
+    !,
+    (   { may_be_fluent(T) }
+    ->  [value(T, V)]
+    ;   { V = T }
+    ).
+goal_steps(T, V) -->
+    { compound_name_arguments(T, F, Args) },
+    args_steps(Args, Args1),
+    { compound_name_arguments(T1, F, Args1) },
+    (   { may_be_fluent(T1) }
+    ->  [value(T1, V)]
+    ;   { V = T1 }
+    ).
+
+args_steps([], []) --> [].
+args_steps([A|As], [A1|As1]) -->
+    goal_steps(A, A1),
+    args_steps(As, As1).
+
+may_be_fluent(T) :-
+    functor(T, N, A),
+    (   fluent_key(N, A, _)
+    ->  true
+    ;   any_fluent_key
+    ).
+
+run_steps([], _).
+run_steps([value(T, V)|Steps], H) :-
+    (   fluent(T)
+    ->  fluent_value(T, V, H)
+    ;   V = T
+    ),
+    run_steps(Steps, H).
 
 % some((V,D),C) or some([(V1,D1),...],C); plain names (no domain) are
 % left to the first goal that binds them.
@@ -187,13 +304,13 @@ in_domain(_, none) :- !.
 in_domain(X, D) :- domain(X, D).
 
 proc_abbreviation(C, Body) :-
-    current_predicate(user:proc/2),
+    defined(proc/2),
     callable(C),
     user:proc(C, Body),
     !.
 
 last_action([A|_], A0) :- !, A == A0.
-last_action([], A) :- db_last(A0), A0 == A.
+last_action([], stop_interrupts) :- flag(bat_last_stop, 1, 1).
 
 executed(A, H) :-
     ground(A),
@@ -253,20 +370,22 @@ subf(T, T1, H) :-
     compound(T),
     !,
     compound_name_arguments(T, F, Args),
-    maplist(subf_arg(H), Args, Args1),
+    subf_list(Args, Args1, H),
     compound_name_arguments(T2, F, Args1),
     ( fluent(T2) -> fluent_value(T2, T1, H) ; T1 = T2 ).
 subf(T, T, _).
 
-subf_arg(H, T, T1) :-
-    subf(T, T1, H).
+subf_list([], [], _).
+subf_list([T|Ts], [T1|Ts1], H) :-
+    subf(T, T1, H),
+    subf_list(Ts, Ts1, H).
 
 % A ground fluent with no value at all is an error; an unknown one
 % (forgotten) makes the condition false.
 fluent_value(F, V, H) :-
     ground(F),
     !,
-    (   has_val(F, V0, H)
+    (   value(F, V0, H)
     ->  V0 \== '$unknown',
         V = V0
     ;   existence_error(fluent_value, F)
@@ -275,18 +394,23 @@ fluent_value(F, V, H) :-
     has_val(F, V, H),
     V \== '$unknown'.
 
+% fluent(+T): T is a fluent of the domain (without binding T).
 fluent(T) :-
     callable(T),
     functor(T, N, A),
-    ( fluent_key(N, A) -> true ; any_fluent_key ),
-    \+ \+ declared_fluent(T).
+    (   fluent_key(N, A, Kind)
+    ->  ( Kind == sure -> true ; \+ \+ declared_fluent(T) )
+    ;   any_fluent_key,
+        \+ \+ declared_fluent(T)
+    ).
 
 declared_fluent(T) :-
-    member(Decl, [fun_fluent, rel_fluent, prim_fluent]),
-    current_predicate(user:Decl/1),
-    G =.. [Decl, T],
-    call(user:G),
-    !.
+    (   defined(fun_fluent/1), user:fun_fluent(T)
+    ->  true
+    ;   defined(rel_fluent/1), user:rel_fluent(T)
+    ->  true
+    ;   defined(prim_fluent/1), user:prim_fluent(T)
+    ).
 
                  /*******************************
                  *           VALUES             *
@@ -309,11 +433,12 @@ has_val(F, V, H) :-
 
 declared_instance(F) :-
     member(Decl, [fun_fluent, rel_fluent, prim_fluent]),
-    current_predicate(user:Decl/1),
+    defined(Decl/1),
     G =.. [Decl, F],
     call(user:G).
 
 value(F, V, H) :-
+    \+ no_cache,
     cached_fluent(F),
     !,
     length(H, N),
@@ -335,13 +460,13 @@ db_value(F, V) :-
     !,
     V = V0.
 db_value(F, V) :-
-    current_predicate(user:initially/2),
+    defined(initially/2),
     user:initially(F, V0),
     !,
     V = V0.
 
 cached_fluent(F) :-
-    current_predicate(user:cache/1),
+    defined(cache/1),
     user:cache(F),
     !.
 
@@ -392,29 +517,29 @@ effect_any(A, F, V, H) :-
     domain_effect(A, F, V, H).
 
 sensing_effect(A, S, F, S, _) :-
-    current_predicate(user:senses/2),
+    defined(senses/2),
     user:senses(A, F).
 sensing_effect(A, S, F, V, H) :-
-    current_predicate(user:senses/5),
+    defined(senses/5),
     user:senses(A, S, F, V, C),
     holds(C, H).
 sensing_effect(F, V, F, V, _) :-        % assume/4
     fluent(F).
 
 domain_effect(A, F, V, H) :-
-    current_predicate(user:causes_val/4),
+    defined(causes_val/4),
     user:causes_val(A, F, V, C),
     holds(C, H).
 domain_effect(A, F, true, H) :-
-    current_predicate(user:causes_true/3),
+    defined(causes_true/3),
     user:causes_true(A, F, C),
     holds(C, H).
 domain_effect(A, F, false, H) :-
-    current_predicate(user:causes_false/3),
+    defined(causes_false/3),
     user:causes_false(A, F, C),
     holds(C, H).
 domain_effect(A, F, '$unknown', _) :-
-    current_predicate(user:forget/2),
+    defined(forget/2),
     user:forget(A, F).
 
                  /*******************************
@@ -466,7 +591,7 @@ calc_arg(A, A1, H) :-
     ensure_initialized,
     (   compound(A)
     ->  compound_name_arguments(A, N, Args),
-        maplist(subf_arg(H), Args, Args1),
+        subf_list(Args, Args1, H),
         compound_name_arguments(A1, N, Args1)
     ;   A1 = A
     ).
@@ -556,18 +681,21 @@ set_roll_policy(P) :-
     instantiation_error(P).
 set_roll_policy(default) :-
     !,
-    retractall(policy(_)).
+    retractall(policy(_)),
+    update_policy.
 set_roll_policy(off) :-
     !,
     retractall(policy(_)),
-    assertz(policy(off)).
+    assertz(policy(off)),
+    update_policy.
 set_roll_policy(roll(L, M, N)) :-
     !,
     must_be(nonneg, L),
     must_be(nonneg, M),
     must_be(nonneg, N),
     retractall(policy(_)),
-    assertz(policy(roll(L, M, N))).
+    assertz(policy(roll(L, M, N))),
+    update_policy.
 set_roll_policy(P) :-
     domain_error(roll_policy, P).
 
@@ -585,11 +713,18 @@ roll_policy(roll(L, M, N)) :-
 roll_policy(P) :-
     default_roll_policy(P).
 
+% The policy in force, computed when it may change (initializeDB/0,
+% set_roll_policy/1), not at every step.
+update_policy :-
+    roll_policy(P),
+    retractall(effective_policy(_)),
+    assertz(effective_policy(P)).
+
 %!  must_roll(+H) is semidet.
 %
 %   The history is longer than the policy's M: roll_db/2 must be called.
 must_roll(H) :-
-    roll_policy(roll(_, M, _)),
+    effective_policy(roll(_, M, _)),
     longer_than(H, M).
 
 %!  can_roll(+H) is semidet.
@@ -597,13 +732,15 @@ must_roll(H) :-
 %   The history is longer than the policy's L: rolling is worth it when
 %   there is idle time.
 can_roll(H) :-
-    roll_policy(roll(L, _, _)),
+    effective_policy(roll(L, _, _)),
     longer_than(H, L).
 
-longer_than(H, N) :-
-    length(Prefix, N),
-    append(Prefix, [_|_], H),
-    !.
+longer_than([_|H], N) :-
+    (   N =:= 0
+    ->  true
+    ;   N1 is N - 1,
+        longer_than(H, N1)
+    ).
 
 %!  roll_db(+H, -H1) is det.
 %
@@ -611,29 +748,44 @@ longer_than(H, N) :-
 %   the policy; all of H is kept when rolling is off); H1 is those N.
 roll_db(H, H1) :-
     ensure_initialized,
-    (   roll_policy(roll(_, _, N))
-    ->  split_history(H, N, H1, Old),
+    (   effective_policy(roll(_, _, N))
+    ->  split_history(N, H, H1, Old),
         reverse(Old, Chrono),
-        maplist(progress, Chrono),
-        retractall(cached_val(_, _, _, _))
+        progress_all(Chrono),
+        (   no_cache
+        ->  true
+        ;   retractall(cached_val(_, _, _, _))
+        )
     ;   H1 = H
     ).
 
-split_history(H, N, Keep, Old) :-
-    length(H, Len),
-    (   Len =< N
-    ->  Keep = H, Old = []
-    ;   length(Keep, N),
-        append(Keep, Old, H)
-    ).
+progress_all([]).
+progress_all([A|As]) :-
+    progress(A),
+    progress_all(As).
+
+% split_history(+N, +H, -Keep, -Old): Keep is the first N entries of H.
+split_history(0, H, [], H) :- !.
+split_history(_, [], [], []) :- !.
+split_history(N, [A|H], [A|Keep], Old) :-
+    N1 is N - 1,
+    split_history(N1, H, Keep, Old).
 
 % progress(+A): apply A to the database; each effect is computed in the
 % database the previous actions produced, all before any is stored.
 progress(A) :-
     findall(F-V, effect_any(A, F, V, []), Effects0),
-    first_per_fluent(Effects0, Effects),
-    maplist(store_effect, Effects),
+    (   Effects0 = [_]
+    ->  Effects = Effects0
+    ;   first_per_fluent(Effects0, Effects)
+    ),
+    store_effects(Effects),
     remember(A).
+
+store_effects([]).
+store_effects([E|Es]) :-
+    store_effect(E),
+    store_effects(Es).
 
 first_per_fluent([], []).
 first_per_fluent([F-V|Es], [F-V|Fs]) :-
@@ -646,17 +798,38 @@ same_fluent(F, F1-_) :-
 % A newer value for F replaces the stored values of F's instances; the
 % newest value comes first.
 store_effect(F-V) :-
-    forall(( clause(db_val(F0, _), true, Ref), subsumes_term(F, F0) ),
+    ground(F),
+    \+ db_general,
+    !,
+    retractall(db_val(F, _)),
+    asserta(db_val(F, V)).
+store_effect(F-V) :-
+    ( ground(F) -> true ; db_general -> true ; assertz(db_general) ),
+    copy_term(F, Candidate),
+    forall(( clause(db_val(Candidate, _), true, Ref),
+             clause(db_val(Stored, _), true, Ref),
+             subsumes_term(F, Stored) ),
            erase(Ref)),
     asserta(db_val(F, V)).
 
 remember(A) :-
-    retractall(db_last(_)),
-    assertz(db_last(A)),
+    (   A == stop_interrupts
+    ->  flag(bat_last_stop, _, 1)
+    ;   flag(bat_last_stop, _, 0)
+    ),
     (   A = e(S, O)
     ->  retractall(db_sensed(S, _)),
         assertz(db_sensed(S, O))
-    ;   db_executed(A0), A0 =@= A
+    ;   executed_before(A)
     ->  true
     ;   assertz(db_executed(A))
     ).
+
+executed_before(A) :-
+    ground(A),
+    !,
+    db_executed(A).
+executed_before(A) :-
+    db_executed(A0),
+    A0 =@= A,
+    !.

@@ -34,10 +34,9 @@ the whole run (history_position/2) can be compared across rolls.
 
 :- use_module(bat, []).
 
-:- dynamic selected/1, rolled/1.
+:- dynamic selected/1.
 
 selected(bat).
-rolled(0).
 
 %!  set_projector(+Name) is det.
 %
@@ -71,8 +70,7 @@ eval(C, H, B) :- selected(M), M:eval(C, H, B).
 %!  initializeDB is det.
 %   Reset the projector's database to the initial situation.
 initializeDB :-
-    retractall(rolled(_)),
-    assertz(rolled(0)),
+    flag(projector_rolled, _, 0),
     selected(M),
     M:initializeDB.
 
@@ -133,9 +131,7 @@ roll_db(H, H1) :-
     M:roll_db(H, H1),
     length(H, N0),
     length(H1, N1),
-    retract(rolled(R0)),
-    R is R0 + N0 - N1,
-    assertz(rolled(R)).
+    flag(projector_rolled, R, R + N0 - N1).
 
 %!  debug_snapshot(+H, -Pairs) is det.
 %   Pairs are the `Fluent-Value` pairs at H.
@@ -150,6 +146,6 @@ set_roll_policy(P) :- selected(M), M:set_roll_policy(P).
 %   Position is the number of history entries, in the whole run, up to
 %   and including the front of H: those rolled past plus H's length.
 history_position(H, P) :-
-    rolled(R),
+    flag(projector_rolled, R, R),
     length(H, N),
     P is R + N.
