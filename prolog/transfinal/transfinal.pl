@@ -56,7 +56,7 @@ trans(E, H, E1, H1) :-
     !,
     trans(Body, H, E1, H1).
 trans(A, H, [], [A1|H]) :-
-    calc_arg(A, A1, H),
+    action_args(A, A1, H),
     primitive_action(A1),
     possible(A1, H).
 
@@ -91,6 +91,16 @@ primitive_action(A) :-
 primitive_action(A) :-
     current_predicate(user:prim_action/1),
     user:prim_action(A).
+
+% set(F)/unset(F) name the fluent F: only F's arguments are evaluated.
+action_args(A, A1, H) :-
+    builtin_action(A),
+    !,
+    A =.. [Op, F],
+    calc_arg(F, F1, H),
+    A1 =.. [Op, F1].
+action_args(A, A1, H) :-
+    calc_arg(A, A1, H).
 
 builtin_action(set(_)).
 builtin_action(unset(_)).
