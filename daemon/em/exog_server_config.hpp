@@ -13,8 +13,11 @@ struct ExogServerConfig {
     unsigned short port = 0;            // 0: any free port (see ExogServer::port())
     std::size_t max_line_bytes = 64 * 1024;  // longer: error reply, connection closed
     std::size_t max_connections = 64;        // more: error reply, connection closed
-    double lines_per_second = 100000;        // per connection, on average (<= 0: no limit)
-    double line_burst = 100000;              // per connection, at once
+    // Per connection: a script may send line_burst lines at once (10 000
+    // events in one go fit), then lines_per_second on average; a peer that
+    // floods faster is cut off before it starves the others.
+    double lines_per_second = 20000;  // <= 0: no limit
+    double line_burst = 20000;
     // Replies queued for a peer that does not read them; beyond this the
     // connection stops reading until the peer catches up.
     std::size_t max_pending_reply_bytes = 1024 * 1024;
