@@ -751,11 +751,7 @@ roll_db(H, H1) :-
     (   effective_policy(roll(_, _, N))
     ->  split_history(N, H, H1, Old),
         reverse(Old, Chrono),
-        progress_all(Chrono),
-        (   no_cache
-        ->  true
-        ;   retractall(cached_val(_, _, _, _))
-        )
+        progress_all(Chrono)
     ;   H1 = H
     ).
 
@@ -774,13 +770,23 @@ split_history(N, [A|H], [A|Keep], Old) :-
 % progress(+A): apply A to the database; each effect is computed in the
 % database the previous actions produced, all before any is stored.
 progress(A) :-
+    clear_cache,
     findall(F-V, effect_any(A, F, V, []), Effects0),
     (   Effects0 = [_]
     ->  Effects = Effects0
     ;   first_per_fluent(Effects0, Effects)
     ),
     store_effects(Effects),
+    clear_cache,
     remember(A).
+
+% Cached values are values at histories over the database: stale once the
+% database changes.
+clear_cache :-
+    (   no_cache
+    ->  true
+    ;   retractall(cached_val(_, _, _, _))
+    ).
 
 store_effects([]).
 store_effects([E|Es]) :-
@@ -820,7 +826,9 @@ remember(A) :-
     (   A = e(S, O)
     ->  retractall(db_sensed(S, _)),
         assertz(db_sensed(S, O))
-    ;   executed_before(A)
+    ;   true
+    ),
+    (   executed_before(A)
     ->  true
     ;   assertz(db_executed(A))
     ).
