@@ -277,7 +277,7 @@ void EnvironmentManager::emit_locked(const DeviceEvent& event) {
     if (on_event_) on_event_(event);
 }
 
-bool EnvironmentManager::start_device(const DeviceSpec& spec) {
+bool EnvironmentManager::start_device(const DeviceSpec& spec, const std::function<bool()>& launch) {
     const std::string command =
         spec.command.empty() ? "(started elsewhere)" : device_command_line(spec, config_.host, port_);
     Device* device = nullptr;
@@ -297,6 +297,12 @@ bool EnvironmentManager::start_device(const DeviceSpec& spec) {
         awaiting_.push_back(spec.name);
         log::info("em") << "device " << spec.name << " starting: " << command;
         emit_locked({DeviceEvent::Kind::started, spec.name, command});
+    }
+    if (spec.command.empty() && launch && !launch()) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        awaiting_.erase(std::remove(awaiting_.begin(), awaiting_.end(), spec.name), awaiting_.end());
+        mark_dead_locked(*device, "could not be launched");
+        return false;
     }
     if (!spec.command.empty()) {
         try {

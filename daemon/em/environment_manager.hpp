@@ -78,11 +78,12 @@ public:
     const std::string& host() const { return config_.host; }
 
     // Starts the device (spec.command through /bin/sh, the EM address on
-    // its command line; or, with no command, just awaits it) and waits until
-    // it connects. False, logged, when it cannot start, exits first or does
+    // its command line; or, with no command, calls `launch` if given, which
+    // starts it some other way) and waits until it connects. False, logged,
+    // when it cannot start (`launch` returning false), exits first or does
     // not connect in time; its actions then fail. Devices are started one
     // at a time so that connection order binds them unambiguously.
-    bool start_device(const DeviceSpec& spec);
+    bool start_device(const DeviceSpec& spec, const std::function<bool()>& launch = {});
 
     ActionOutcome execute(const ActionOrder& order) override;
 

@@ -24,7 +24,7 @@ namespace {
 
 const char* const kUsage =
     "usage: indigolog-simulator host=H port=P [script=FILE] [default=OUTCOME]\n"
-    "                           [delay_ms=N [delay_code=CODE]] [pidfile=FILE] [name=NAME] [--json]\n"
+    "                           [delay_ms=N [delay_code=CODE]] [pidfile=FILE] [name=NAME] [quiet=1] [--json]\n"
     "  (--host H --port P and --script FILE work too)\n"
     "  script lines: `look(3) on` (outcome of look(3)), `* 1` (any sensing action),\n"
     "                `@N on(5)` (report exogenous on(5) after N actions; @0 at start)\n"
@@ -111,9 +111,11 @@ int main(int argc, char** argv) {
     StdinReader stdin_reader(client, interactive);
     long executed = 0;
 
+    const bool quiet = options.flag("quiet");
     client.on_execute([&](const ActionRequest& order) {
-        std::cout << client.name() << ": action " << order.number << ": " << order.code
-                  << (order.sensing ? " (sensing)" : "") << std::endl;
+        if (!quiet)
+            std::cout << client.name() << ": action " << order.number << ": " << order.code
+                      << (order.sensing ? " (sensing)" : "") << std::endl;
         if (delay_ms > 0 && (delay_code.empty() || delay_code == SimulatorScript::normalize(order.code)))
             std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
         if (auto scripted = script.take_outcome(order.code, order.sensing)) return *scripted;
@@ -123,7 +125,7 @@ int main(int argc, char** argv) {
         return fallback;
     });
     client.on_executed([&](const ActionRequest& order, const std::string& outcome) {
-        if (order.sensing) std::cout << client.name() << ": outcome " << outcome << std::endl;
+        if (order.sensing && !quiet) std::cout << client.name() << ": outcome " << outcome << std::endl;
         ++executed;
         for (const std::string& code : script.exogenous_after(executed)) client.report_exog(code);
     });

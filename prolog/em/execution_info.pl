@@ -1,7 +1,9 @@
 :- module(execution_info,
           [ action_route/3,           % +Action, -Device, -Code
             sensing_value/3,          % +Action, +Outcome, -Value
-            exog_from_code/2          % +Code, -Action
+            exog_from_code/2,         % +Code, -Action
+            requested_devices/3,      % +Host, +Port, -Devices
+            launch_device/3           % +Name, +Host, +Port
           ]).
 /** <module> How high-level actions map to devices, and device data back
 
@@ -52,3 +54,75 @@ defined_call(Goal) :-
     current_predicate(user:Name/Arity),
     user:Goal,
     !.
+
+%!  requested_devices(+Host, +Port, -Devices) is det.
+%
+%   Devices lists the device managers the application asks for, in its
+%   order, as device(Name, Generation, Command) terms, Host:Port being where
+%   the environment manager listens:
+%
+%     - 2002-2015 main files define load_device(Env, Command, [Host, Port]):
+%       Command is the shell line the clause builds (the address is in it
+%       already); Generation is `legacy`.
+%     - 2024-25 main files define load_devices(Names) and
+%       load_device(Env, Host:Port, Options), whose body starts the process
+%       itself: Generation is `modern` and Command is ''. The daemon starts
+%       its own device for a standard name, or else runs the clause with
+%       launch_device/3.
+%
+%   A clause that raises is reported and skipped: a device that cannot be
+%   started must not keep the others from starting.
+requested_devices(Host, Port, Devices) :-
+    (   modern_generation
+    ->  modern_devices(Devices)
+    ;   legacy_devices(Host, Port, Devices)
+    ).
+
+%!  launch_device(+Name, +Host, +Port) is semidet.
+%
+%   Runs the 2024-25 application's own load_device(Name, Host:Port, Options)
+%   clause, which starts the device manager process. Fails (after printing
+%   the error) when the clause fails or raises.
+launch_device(Name, Host, Port) :-
+    catch(user:load_device(Name, Host:Port, _Options), Error,
+          ( print_message(error, Error), fail )),
+    !.
+
+modern_generation :-
+    current_predicate(user:load_devices/1),
+    !.
+modern_generation :-
+    current_predicate(user:load_device/3),
+    clause(user:load_device(_, Address, _), _),
+    nonvar(Address),
+    Address = _:_,
+    !.
+
+modern_devices(Devices) :-
+    (   current_predicate(user:load_devices/1),
+        catch(user:load_devices(Names), Error, (print_message(error, Error), fail)),
+        is_list(Names)
+    ->  true
+    ;   findall(Name, ( clause(user:load_device(Name, _, _), _), atom(Name) ), Names0),
+        list_to_set(Names0, Names)
+    ),
+    findall(device(Name, modern, ''), member(Name, Names), Devices).
+
+legacy_devices(Host, Port, Devices) :-
+    (   current_predicate(user:load_device/3)
+    ->  findall(device(Name, legacy, Command),
+                ( clause(user:load_device(Name, Command0, Address), Body),
+                  Address = [Host, Port],
+                  catch(( user:Body, command_text(Command0, Command) ), Error,
+                        ( print_message(error, Error), fail )) ),
+                Devices0),
+        list_to_set(Devices0, Devices)
+    ;   Devices = []
+    ).
+
+command_text(Command0, Command) :-
+    (   atom(Command0) -> Command = Command0
+    ;   string(Command0) -> atom_string(Command, Command0)
+    ;   is_list(Command0) -> atomic_list_concat(Command0, ' ', Command)
+    ;   type_error(device_command, Command0)
+    ).
