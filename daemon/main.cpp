@@ -4,7 +4,10 @@
 #include <signal.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <atomic>
+#include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <thread>
@@ -14,6 +17,7 @@
 #include "cycle/exog_port_handler.hpp"
 #include "cycle/exog_queue.hpp"
 #include "em/exog_server.hpp"
+#include "em/environment_manager.hpp"
 #include "em/internal_device.hpp"
 #include "log/log.hpp"
 #include "prolog/frame.hpp"
@@ -35,6 +39,9 @@ struct Options {
     std::string projector;
     std::string roll;
     std::string sensing_script;
+    unsigned short em_port = 0;
+    std::vector<std::string> devices;  // --device NAME=COMMAND
+    double action_timeout = 30;        // seconds; 0: no limit
     std::string trace_path;
     std::string log_level = "info";
     int exog_port = -1;  // off unless given
@@ -65,6 +72,19 @@ void add_options(CLI::App& app, Options& options) {
     app.add_option("--sensing", options.sensing_script,
                    "Sensing outcomes for the internal device: `Action Outcome` per line")
         ->check(CLI::ExistingFile)
+        ->group("Devices");
+    app.add_option("--em-port", options.em_port,
+                   "Port the environment manager listens on for devices, on 127.0.0.1 (0: any free port)")
+        ->capture_default_str()
+        ->group("Devices");
+    app.add_option("--device", options.devices,
+                   "Start a device manager, NAME=COMMAND (a shell command; host=H port=P is appended, "
+                   "or replaces {host} and {port}); replaces the application's device of that name")
+        ->group("Devices");
+    app.add_option("--action-timeout", options.action_timeout,
+                   "Seconds to wait for a device's sensing outcome before the action fails (0: no limit)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str()
         ->group("Devices");
 
     app.add_option("--exog-port", options.exog_port,
@@ -99,6 +119,64 @@ void call_projector(const char* predicate, const std::string& argument_text) {
     if (!PL_chars_to_term(argument_text.c_str(), args) || !target.call(args))
         throw prolog::PrologError(std::string("projector:") + predicate + "(" + argument_text +
                                   ") failed");
+}
+
+// Starts the devices the application asks for (execution_info:requested_devices/3)
+// and those of --device, which win over the application's of the same name.
+// A 2024-25 device with a standard name runs indigologd's own device
+// executable (indigolog-NAME next to the daemon); any other runs the
+// application's own load_device/3 clause.
+void start_devices(em::EnvironmentManager& environment, const std::vector<std::string>& cli_devices) {
+    std::vector<em::DeviceSpec> specs;
+    for (const std::string& entry : cli_devices) {
+        const std::size_t eq = entry.find('=');
+        if (eq == 0 || eq == std::string::npos || eq + 1 == entry.size())
+            throw std::runtime_error("--device expects NAME=COMMAND, not `" + entry + "`");
+        specs.push_back({entry.substr(0, eq), entry.substr(eq + 1), em::DeviceSpec::AddressArgs::legacy,
+                         em::Framing::legacy_term});
+    }
+    const std::filesystem::path own_dir = std::filesystem::read_symlink("/proc/self/exe").parent_path();
+    prolog::Frame frame;
+    const prolog::Predicate requested("execution_info", "requested_devices", 3);
+    const prolog::Predicate launch("execution_info", "launch_device", 3);
+    term_t args = PL_new_term_refs(3);
+    if (!PL_put_atom_chars(args, environment.host().c_str()) || !PL_put_integer(args + 1, environment.port()) ||
+        !requested.call(args))
+        return;
+    term_t list = PL_copy_term_ref(args + 2), item = PL_new_term_ref(), field = PL_new_term_ref();
+    auto text = [&](int index) {
+        char* chars = nullptr;
+        if (!PL_get_arg(index, item, field) || !PL_get_chars(field, &chars, CVT_ATOM | CVT_STRING | REP_UTF8))
+            return std::string();
+        return std::string(chars);
+    };
+    std::vector<std::pair<em::DeviceSpec, bool>> app_specs;  // bool: launched by the application's clause
+    while (PL_get_list(list, item, list)) {
+        const std::string name = text(1), generation = text(2), command = text(3);
+        const auto ours = own_dir / ("indigolog-" + name);
+        if (generation == "legacy")
+            app_specs.push_back({{name, command, em::DeviceSpec::AddressArgs::none, em::Framing::legacy_term}, false});
+        else if (std::filesystem::exists(ours))
+            app_specs.push_back(
+                {{name, ours.string(), em::DeviceSpec::AddressArgs::modern, em::Framing::modern_term}, false});
+        else
+            app_specs.push_back({{name, "", em::DeviceSpec::AddressArgs::modern, em::Framing::modern_term}, true});
+    }
+    for (const auto& app_spec : app_specs) {
+        const em::DeviceSpec& spec = app_spec.first;
+        const bool by_clause = app_spec.second;
+        if (std::any_of(specs.begin(), specs.end(), [&](const em::DeviceSpec& s) { return s.name == spec.name; }))
+            continue;
+        const std::string name = spec.name;
+        environment.start_device(spec, [&, name, by_clause] {
+            if (!by_clause) return true;
+            term_t launch_args = PL_new_term_refs(3);
+            return PL_put_atom_chars(launch_args, name.c_str()) &&
+                   PL_put_atom_chars(launch_args + 1, environment.host().c_str()) &&
+                   PL_put_integer(launch_args + 2, environment.port()) && launch.call(launch_args);
+        });
+    }
+    for (const em::DeviceSpec& spec : specs) environment.start_device(spec);
 }
 
 // SIGINT and SIGTERM are taken by one thread with sigwait (blocked everywhere
@@ -158,7 +236,20 @@ int run(const Options& options, const char* argv0) {
     }
 
     cycle::ExogQueue queue;
-    cycle::Cycle cycle(internal, *trace, queue);
+    std::unique_ptr<em::EnvironmentManager> environment;
+    try {
+        em::EnvironmentManagerConfig em_config;
+        em_config.port = options.em_port;
+        em_config.action_timeout = std::chrono::milliseconds(static_cast<long>(options.action_timeout * 1000));
+        environment = std::make_unique<em::EnvironmentManager>(
+            em_config, &internal, &queue,
+            [&trace](const em::DeviceEvent& e) { trace->device(e.device, em::device_event_name(e.kind)); });
+        start_devices(*environment, options.devices);
+    } catch (const std::exception& error) {
+        log::error("em") << error.what();
+        return kExitFault;
+    }
+    cycle::Cycle cycle(*environment, *trace, queue);
     // The port's handler reads lines with Prolog on the port's own thread; both
     // go before the cycle's run returns, so that Prolog is never used after it.
     std::unique_ptr<cycle::ExogPortHandler> exog_handler;
