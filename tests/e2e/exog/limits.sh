@@ -33,12 +33,12 @@ expect_serving
 
 # One connection flooding far beyond 20 000 lines/s is cut off after its
 # burst; what it had sent before is answered.
-python3 -c 'import sys; sys.stdout.write("ping\n" * 400000)' >"$WORK/flood"
+python3 -c 'import sys; sys.stdout.write("ping\n" * 1000000)' >"$WORK/flood"
 send_file "$WORK/flood" >"$WORK/flood.replies" || true
 tail -n 1 "$WORK/flood.replies" | grep -Eq '^error line rate exceeded' \
     || fail "flood not cut off: $(tail -n 1 "$WORK/flood.replies")"
 ok=$(grep -c '^ok ping$' "$WORK/flood.replies" || true)
-[ "$ok" -ge 20000 ] && [ "$ok" -lt 400000 ] || fail "$ok lines served before the cut"
+[ "$ok" -ge 20000 ] && [ "$ok" -lt 1000000 ] || fail "$ok lines served before the cut"
 expect_serving
 
 stop_daemon_with_halt
