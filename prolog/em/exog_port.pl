@@ -47,9 +47,12 @@ exog_line(Line, Kind, Text, Options) :-
     must_be(list, Options),
     (   memberchk(max_length(MaxLength), Options) -> true ; MaxLength = 65536 ),
     (   memberchk(max_depth(MaxDepth), Options) -> true ; MaxDepth = 256 ),
-    catch(decide(Line, MaxLength, MaxDepth, Decision),
-          Error,
-          error_decision(Error, Decision)),
+    (   catch(decide(Line, MaxLength, MaxDepth, Decision0),
+              Error,
+              error_decision(Error, Decision0))
+    ->  Decision = Decision0
+    ;   Decision = error(format("unreadable line", []))
+    ),
     decision_reply(Decision, Kind, Text).
 
 decide(Line, MaxLength, MaxDepth, Decision) :-

@@ -158,4 +158,23 @@ test(reply_is_one_line, [forall(member(L, ["'a\nb", "f(a", "\"", "0'", "1e"]))])
     exog_line(L, _, Text),
     \+ sub_string(Text, _, _, _, "\n").
 
+test(comment_only) :-
+    error_reason("% nothing here", _).
+test(open_comment) :-
+    error_reason("/* never closed", Reason),
+    sub_string(Reason, 0, _, _, "Syntax error").
+test(random_text_always_decided, [forall(between(1, 300, Seed))]) :-
+    set_random(seed(Seed)),
+    random_between(1, 200, Length),
+    length(Codes, Length),
+    maplist(random_code, Codes),
+    string_codes(Line, Codes),
+    exog_line(Line, Kind, Text),
+    memberchk(Kind, [action, system, error]),
+    \+ sub_string(Text, _, _, _, "\n").
+
 :- end_tests(exog_port_rejected).
+
+% Printable ASCII, layout and the characters the reader cares about most.
+random_code(Code) :-
+    random_member(Code, `abcXY_019 ().,;:[]{}|'"\\%/*+-=<>!@#$^&~\t`).
