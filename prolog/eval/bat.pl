@@ -82,14 +82,14 @@ initializeDB :-
     retractall(db_val(_, _)),
     retractall(db_executed(_)),
     retractall(db_sensed(_, _)),
-    flag(bat_last_stop, _, 0),
+    set_flag(bat_last_stop, 0),
     retractall(cached_val(_, _, _, _)),
     retractall(db_general),
     index_domain,
     index_fluents,
     update_policy,
     retractall(condition_form(_, _, _)),
-    flag(bat_forms, _, 0),
+    set_flag(bat_forms, 0),
     retractall(initialized),
     assertz(initialized).
 
@@ -229,11 +229,12 @@ form(C, Form) :-
 % Conditions built from ever new values (counters, times) must not fill
 % memory: the table is emptied when it grows large.
 remember_form(Key, C, Form) :-
-    flag(bat_forms, N, N + 1),
+    get_flag(bat_forms, N),
     (   N >= 50000
     ->  retractall(condition_form(_, _, _)),
-        flag(bat_forms, _, 0)
-    ;   true
+        set_flag(bat_forms, 0)
+    ;   N1 is N + 1,
+        set_flag(bat_forms, N1)
     ),
     assertz(condition_form(Key, C, Form)).
 
@@ -255,17 +256,23 @@ goal_steps(T, T) -->
 goal_steps(T, V) -->
     { atom(T) },
     !,
-    (   { may_be_fluent(T) }
-    ->  [value(T, V)]
-    ;   { V = T }
-    ).
+    term_step(T, V).
 goal_steps(T, V) -->
     { compound_name_arguments(T, F, Args) },
     args_steps(Args, Args1),
     { compound_name_arguments(T1, F, Args1) },
-    (   { may_be_fluent(T1) }
-    ->  [value(T1, V)]
-    ;   { V = T1 }
+    term_step(T1, V).
+
+% A ground term is a fluent or not whatever the history: decided now.
+term_step(T, V) -->
+    (   { ground(T) }
+    ->  (   { fluent(T) }
+        ->  [fluent(T, V)]
+        ;   { V = T }
+        )
+    ;   { may_be_fluent(T) }
+    ->  [value(T, V)]
+    ;   { V = T }
     ).
 
 args_steps([], []) --> [].
@@ -281,6 +288,9 @@ may_be_fluent(T) :-
     ).
 
 run_steps([], _).
+run_steps([fluent(T, V)|Steps], H) :-
+    fluent_value(T, V, H),
+    run_steps(Steps, H).
 run_steps([value(T, V)|Steps], H) :-
     (   fluent(T)
     ->  fluent_value(T, V, H)
@@ -310,7 +320,7 @@ proc_abbreviation(C, Body) :-
     !.
 
 last_action([A|_], A0) :- !, A == A0.
-last_action([], stop_interrupts) :- flag(bat_last_stop, 1, 1).
+last_action([], stop_interrupts) :- get_flag(bat_last_stop, 1).
 
 executed(A, H) :-
     ground(A),
@@ -820,8 +830,8 @@ store_effect(F-V) :-
 
 remember(A) :-
     (   A == stop_interrupts
-    ->  flag(bat_last_stop, _, 1)
-    ;   flag(bat_last_stop, _, 0)
+    ->  set_flag(bat_last_stop, 1)
+    ;   set_flag(bat_last_stop, 0)
     ),
     (   A = e(S, O)
     ->  retractall(db_sensed(S, _)),

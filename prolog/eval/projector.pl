@@ -70,7 +70,7 @@ eval(C, H, B) :- selected(M), M:eval(C, H, B).
 %!  initializeDB is det.
 %   Reset the projector's database to the initial situation.
 initializeDB :-
-    flag(projector_rolled, _, 0),
+    set_flag(projector_rolled, 0),
     selected(M),
     M:initializeDB.
 
@@ -131,7 +131,9 @@ roll_db(H, H1) :-
     M:roll_db(H, H1),
     length(H, N0),
     length(H1, N1),
-    flag(projector_rolled, R, R + N0 - N1).
+    get_flag(projector_rolled, R0),
+    R is R0 + N0 - N1,
+    set_flag(projector_rolled, R).
 
 %!  debug_snapshot(+H, -Pairs) is det.
 %   Pairs are the `Fluent-Value` pairs at H.
@@ -146,6 +148,6 @@ set_roll_policy(P) :- selected(M), M:set_roll_policy(P).
 %   Position is the number of history entries, in the whole run, up to
 %   and including the front of H: those rolled past plus H's length.
 history_position(H, P) :-
-    flag(projector_rolled, R, R),
+    get_flag(projector_rolled, R),
     length(H, N),
     P is R + N.

@@ -116,6 +116,8 @@ possible(A, H) :-
 %!  holds(+Cond, +H) is nondet.
 %
 %   Cond is true at H for the projector (`eval(Cond, H, true)`).
+holds(true, _) :-
+    !.
 holds(C, H) :-
     eval(C, H, true).
 
