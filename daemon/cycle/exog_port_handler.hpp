@@ -23,7 +23,8 @@ public:
 
     // Prolog must be initialised before the first line. The handler gives the
     // thread that calls it (the server's) a Prolog engine of its own, and
-    // loads exog_port.pl from `prolog_dir` if it is not loaded yet.
+    // loads exog_port.pl from `prolog_dir` if it is not loaded yet. Called by
+    // one thread at a time (ExogServer has one).
     ExogPortHandler(em::ExogSink& sink, CycleControl& control, std::string prolog_dir);
     ExogPortHandler(em::ExogSink& sink, CycleControl& control, std::string prolog_dir,
                     Limits limits);

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <random>
 #include <thread>
 
 namespace indigologd::cycle {
@@ -120,6 +121,33 @@ TEST_F(ExogPortHandlerTest, BadLinesAreAnsweredAndNothingIsQueued) {
     EXPECT_TRUE(sink_.events().empty());
     ASSERT_TRUE(client.send("heat\n"));
     EXPECT_EQ(client.read_line(), "ok heat");
+}
+
+// Random bytes (mostly not UTF-8, refused before Prolog) and random term-ish
+// ASCII (read by Prolog): every line gets one reply, and the connection goes on.
+TEST_F(ExogPortHandlerTest, RandomInputIsAnsweredLineByLine) {
+    std::mt19937 random(42);
+    const std::string termish = "abcXY_019 ().,;:[]{}|'\"\\%/*+-=<>!@#$^&~\t\n";
+    for (const bool ascii : {false, true}) {
+        std::string bytes;
+        int lines = 0;
+        for (int i = 0; i < 20000; ++i) {
+            const char c = ascii ? termish[random() % termish.size()] : static_cast<char>(random() % 256);
+            bytes += c;
+            if (c == '\n') ++lines;
+        }
+        bytes += '\n';
+        ++lines;
+        TestClient client(server_->port());
+        ASSERT_TRUE(client.send(bytes));
+        for (int i = 0; i < lines; ++i) {
+            const auto reply = client.read_line();
+            ASSERT_TRUE(reply.has_value()) << "no reply for line " << i;
+            EXPECT_TRUE(reply->rfind("error ", 0) == 0 || reply->rfind("ok ", 0) == 0) << *reply;
+        }
+        ASSERT_TRUE(client.send("heat\n"));
+        EXPECT_EQ(client.read_line(), "ok heat");
+    }
 }
 
 TEST_F(ExogPortHandlerTest, HaltAbortDebugAreQueuedAsSystemActions) {
