@@ -17,7 +17,8 @@
             debug_snapshot/2,         % +H, -Pairs
             set_roll_policy/1,        % +Policy
             roll_policy/1,            % -roll(L,M,N) or off
-            has_val/3                 % ?F, ?V, +H
+            has_val/3,                % ?F, ?V, +H
+            subv/4                    % +Name, +X, +T, -T1
           ]).
 /** <module> Basic action theories: regression and progression
 
@@ -352,17 +353,34 @@ fluents_list([T|Ts]) --> fluents_in(T), fluents_list(Ts).
 
 %!  subv(+Name, +X, +T, -T1) is det.
 %
-%   T1 is T with every occurrence of the atom Name replaced by X.
-subv(Name, X, T, X) :-
+%   T1 is T with every occurrence of Name (an atom, or a list of them)
+%   replaced by X (a list of the same length for a list of names). A
+%   plain structural replace: legacy programs name variables with atoms.
+subv(Names, Xs, T, T1) :-
+    is_list(Names),
+    !,
+    foldl(subv1, Names, Xs, T, T1).
+subv(Name, X, T, T1) :-
+    subv1(Name, X, T, T1).
+
+subv1(Name, X, T0, T) :-
+    subst(T0, Name, X, T).
+
+subst(T, Name, X, X) :-
     T == Name,
     !.
-subv(_, _, T, T) :-
+subst(T, _, _, T) :-
     \+ compound(T),
     !.
-subv(Name, X, T, T1) :-
+subst(T, Name, X, T1) :-
     compound_name_arguments(T, F, Args),
-    maplist(subv(Name, X), Args, Args1),
+    subst_list(Args, Name, X, Args1),
     compound_name_arguments(T1, F, Args1).
+
+subst_list([], _, _, []).
+subst_list([A|As], Name, X, [A1|As1]) :-
+    subst(A, Name, X, A1),
+    subst_list(As, Name, X, As1).
 
 % subf(+T, -T1, +H): T1 is T with every fluent subterm replaced by its
 % value at H (innermost first: light(floor) is light(3) first).

@@ -107,8 +107,15 @@ final_c(prioritized_interrupts(L), H) :-
 interrupts_program(L, E) :-
     must_be(list, L),
     system_interrupts(S),
-    append(S, L, All),
+    findall(I, system_interrupt(I), Extra),
+    append([S, Extra, L], All),
     foldr_pconc(All, E).
+
+%!  system_interrupt(-Interrupt) is nondet.
+%
+%   Multifile: more system interrupts, after the standard ones (the
+%   2024-25 system exogenous actions, given by prolog/legacy/).
+:- multifile system_interrupt/1.
 
 foldr_pconc([], stop_interrupts).
 foldr_pconc([I|Is], pconc(I, E)) :-

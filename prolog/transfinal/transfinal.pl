@@ -31,6 +31,7 @@ action.
 :- use_module(library(random)).
 :- use_module(library(time)).
 :- use_module('../eval/projector').
+:- use_module('../eval/bat', [subv/4]).
 
 :- discontiguous trans_c/4, final_c/2, construct/2.
 
@@ -120,37 +121,6 @@ holds(true, _) :-
     !.
 holds(C, H) :-
     eval(C, H, true).
-
-%!  subv(+Name, +X, +T, -T1) is det.
-%
-%   T1 is T with every occurrence of Name (an atom, or a list of them)
-%   replaced by X (a list of the same length for a list of names). A
-%   plain structural replace: legacy programs name variables with atoms.
-subv(Names, Xs, T, T1) :-
-    is_list(Names),
-    !,
-    foldl(subv1, Names, Xs, T, T1).
-subv(Name, X, T, T1) :-
-    subv1(Name, X, T, T1).
-
-subv1(Name, X, T0, T) :-
-    subst(T0, Name, X, T).
-
-subst(T, Name, X, X) :-
-    T == Name,
-    !.
-subst(T, _, _, T) :-
-    \+ compound(T),
-    !.
-subst(T, Name, X, T1) :-
-    compound_name_arguments(T, F, Args),
-    subst_list(Args, Name, X, Args1),
-    compound_name_arguments(T1, F, Args1).
-
-subst_list([], _, _, []).
-subst_list([A|As], Name, X, [A1|As1]) :-
-    subst(A, Name, X, A1),
-    subst_list(As, Name, X, As1).
 
 %!  ttrans(+E, +H, -E1, -H1) is nondet.
 %
