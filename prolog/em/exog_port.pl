@@ -105,6 +105,12 @@ read_line_term(Line, Term, Decision) :-
 only_layout_after(Line, Position) :-
     arg(2, Position, End),
     sub_string(Line, End, _, 0, Rest0),
+    (   ( Rest0 == "" ; Rest0 == "." )      % the usual lines, decided at once
+    ->  true
+    ;   layout_after(Rest0)
+    ).
+
+layout_after(Rest0) :-
     split_string(Rest0, "", " \t\r\n", [Rest1]),
     (   string_concat(".", Rest2, Rest1)
     ->  split_string(Rest2, "", " \t\r\n", [Rest])
