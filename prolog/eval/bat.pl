@@ -55,6 +55,7 @@ database too, so rolling never changes what a program does.
     db_general/0,         % some db_val/2 fact has a non-ground fluent
     any_fluent_key/0,     % some declaration has a variable head: test every term
     condition_form/3,     % Key, Condition, Form: how an atomic condition is evaluated
+    domain_effect/4,      % made from the domain's effect axioms (effect_clauses/0)
     initialized/0.
 
 %!  default_roll_policy(-Policy) is det.
@@ -87,6 +88,7 @@ initializeDB :-
     retractall(cached_val(_, _, _, _)),
     retractall(db_general),
     index_domain,
+    effect_clauses,
     index_fluents,
     update_policy,
     retractall(condition_form(_, _, _)),
@@ -466,7 +468,10 @@ declared_instance(F) :-
     call(user:G).
 
 value(F, V, H) :-
-    \+ no_cache,
+    no_cache,
+    !,
+    regress(H, F, V).
+value(F, V, H) :-
     cached_fluent(F),
     !,
     length(H, N),
@@ -484,14 +489,12 @@ regress([A|H], F, V) :-
     ).
 
 db_value(F, V) :-
-    db_val(F, V0),
-    !,
-    V = V0.
-db_value(F, V) :-
-    defined(initially/2),
-    user:initially(F, V0),
-    !,
-    V = V0.
+    (   db_val(F, V0)
+    ->  V = V0
+    ;   defined(initially/2),
+        user:initially(F, V0)
+    ->  V = V0
+    ).
 
 cached_fluent(F) :-
     defined(cache/1),
@@ -554,21 +557,22 @@ sensing_effect(A, S, F, V, H) :-
 sensing_effect(F, V, F, V, _) :-        % assume/4
     fluent(F).
 
-domain_effect(A, F, V, H) :-
-    defined(causes_val/4),
-    user:causes_val(A, F, V, C),
-    holds(C, H).
-domain_effect(A, F, true, H) :-
-    defined(causes_true/3),
-    user:causes_true(A, F, C),
-    holds(C, H).
-domain_effect(A, F, false, H) :-
-    defined(causes_false/3),
-    user:causes_false(A, F, C),
-    holds(C, H).
-domain_effect(A, F, '$unknown', _) :-
-    defined(forget/2),
-    user:forget(A, F).
+% domain_effect(+A, ?F, -V, +H): A sets F to V by the domain's effect
+% axioms. Its clauses are made by initializeDB/0, one for each kind of
+% effect axiom the domain has (effect_clause/2).
+effect_clauses :-
+    retractall(domain_effect(_, _, _, _)),
+    forall(( effect_clause(PI, Clause), defined(PI) ),
+           assertz(Clause)).
+
+effect_clause(causes_val/4,
+              (domain_effect(A, F, V, H) :- user:causes_val(A, F, V, C), holds(C, H))).
+effect_clause(causes_true/3,
+              (domain_effect(A, F, true, H) :- user:causes_true(A, F, C), holds(C, H))).
+effect_clause(causes_false/3,
+              (domain_effect(A, F, false, H) :- user:causes_false(A, F, C), holds(C, H))).
+effect_clause(forget/2,
+              (domain_effect(A, F, '$unknown', _) :- user:forget(A, F))).
 
                  /*******************************
                  *      SENSING AND ACTIONS     *
@@ -779,7 +783,8 @@ roll_db(H, H1) :-
     (   effective_policy(roll(_, _, N))
     ->  split_history(N, H, H1, Old),
         reverse(Old, Chrono),
-        progress_all(Chrono)
+        progress_all(Chrono),
+        clear_cache
     ;   H1 = H
     ).
 
@@ -805,7 +810,6 @@ progress(A) :-
     ;   first_per_fluent(Effects0, Effects)
     ),
     store_effects(Effects),
-    clear_cache,
     remember(A).
 
 % Cached values are values at histories over the database: stale once the
