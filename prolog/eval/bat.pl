@@ -44,11 +44,10 @@ database too, so rolling never changes what a program does.
 
 :- dynamic
     db_val/2,             % Fluent, Value: progressed value ('$unknown' if forgotten)
-    db_executed/1,        % an action rolled past
+    db_executed/2,        % Key, Action: an action rolled past (Key: executed_key/2)
     db_sensed/2,          % Action, Outcome: last outcome of a rolled sensing action
     cached_val/4,         % Fluent, Length, History, Value
     policy/1,             % explicit roll policy (set_roll_policy/1)
-    effective_policy/1,   % the policy in force
     defined/1,            % Name/Arity of a domain predicate that exists
     fluent_key/3,         % Name, Arity, sure|check: declared fluents (from clause heads)
     no_cache/0,           % cache/1 never succeeds
@@ -82,7 +81,7 @@ default_roll_policy(roll(0, 0, 0)).
 %   are scanned quickly.
 initializeDB :-
     retractall(db_val(_, _)),
-    retractall(db_executed(_)),
+    retractall(db_executed(_, _)),
     retractall(db_sensed(_, _)),
     set_flag(bat_last_stop, 0),
     retractall(cached_val(_, _, _, _)),
@@ -328,9 +327,24 @@ last_action([], stop_interrupts) :- get_flag(bat_last_stop, 1).
 executed(A, H) :-
     ground(A),
     !,
-    ( memberchk(A, H) -> true ; db_executed(A) -> true ).
+    (   memberchk(A, H)
+    ->  true
+    ;   executed_key(A, Key),
+        db_executed(Key, A)
+    ->  true
+    ).
 executed(A, H) :-
-    ( member(A, H) ; db_executed(A) ).
+    (   member(A, H)
+    ;   db_executed(_, A)
+    ).
+
+% Rolled-past actions are found by a hash of the action: a run may have
+% executed many distinct ones.
+executed_key(A, Key) :-
+    (   ground(A)
+    ->  term_hash(A, Key)
+    ;   Key = nonground
+    ).
 
 % kwhether: every fluent of C has a known value at H.
 known(C, H) :-
@@ -749,14 +763,26 @@ roll_policy(P) :-
 % set_roll_policy/1), not at every step.
 update_policy :-
     roll_policy(P),
-    retractall(effective_policy(_)),
-    assertz(effective_policy(P)).
+    (   P = roll(L, M, N)
+    ->  set_flag(bat_rolling, 1),
+        set_flag(bat_roll_l, L),
+        set_flag(bat_roll_m, M),
+        set_flag(bat_roll_n, N)
+    ;   set_flag(bat_rolling, 0)
+    ).
+
+% The policy in force is kept in flags: read at every step.
+rolling(L, M, N) :-
+    get_flag(bat_rolling, 1),
+    get_flag(bat_roll_l, L),
+    get_flag(bat_roll_m, M),
+    get_flag(bat_roll_n, N).
 
 %!  must_roll(+H) is semidet.
 %
 %   The history is longer than the policy's M: roll_db/2 must be called.
 must_roll(H) :-
-    effective_policy(roll(_, M, _)),
+    rolling(_, M, _),
     longer_than(H, M).
 
 %!  can_roll(+H) is semidet.
@@ -764,7 +790,7 @@ must_roll(H) :-
 %   The history is longer than the policy's L: rolling is worth it when
 %   there is idle time.
 can_roll(H) :-
-    effective_policy(roll(L, _, _)),
+    rolling(L, _, _),
     longer_than(H, L).
 
 longer_than([_|H], N) :-
@@ -780,7 +806,7 @@ longer_than([_|H], N) :-
 %   the policy; all of H is kept when rolling is off); H1 is those N.
 roll_db(H, H1) :-
     ensure_initialized,
-    (   effective_policy(roll(_, _, N))
+    (   rolling(_, _, N)
     ->  split_history(N, H, H1, Old),
         reverse(Old, Chrono),
         progress_all(Chrono),
@@ -860,16 +886,9 @@ remember(A) :-
         assertz(db_sensed(S, O))
     ;   true
     ),
-    (   executed_before(A)
+    executed_key(A, Key),
+    (   db_executed(Key, A0),
+        A0 =@= A
     ->  true
-    ;   assertz(db_executed(A))
+    ;   assertz(db_executed(Key, A))
     ).
-
-executed_before(A) :-
-    ground(A),
-    !,
-    db_executed(A).
-executed_before(A) :-
-    db_executed(A0),
-    A0 =@= A,
-    !.

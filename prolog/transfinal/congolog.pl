@@ -2,20 +2,20 @@
     Included by transfinal.pl (module transfinal).
 */
 
-construct(conc, 2).
-construct(pconc, 2).
-construct(iconc, 1).
-construct(rconc, 2).
-construct(rconc, 1).
-construct(rrobin, 1).
-construct(interrupt, 2).
-construct(interrupt, 3).
-construct(prioritized_interrupts, 1).
-construct(gexec, 2).
-construct(gexec_run, 2).
-construct(goal, 4).
-construct(atomic, 1).
-construct(sync, 1).
+construct(conc(_, _)).
+construct(pconc(_, _)).
+construct(iconc(_)).
+construct(rconc(_, _)).
+construct(rconc(_)).
+construct(rrobin(_)).
+construct(interrupt(_, _)).
+construct(interrupt(_, _, _)).
+construct(prioritized_interrupts(_)).
+construct(gexec(_, _)).
+construct(gexec_run(_, _)).
+construct(goal(_, _, _, _)).
+construct(atomic(_)).
+construct(sync(_)).
 
 % conc: E1's steps first, then E2's.
 trans_c(conc(E1, E2), H, E, H1) :-

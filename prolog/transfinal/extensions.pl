@@ -2,20 +2,20 @@
     programs. Included by transfinal.pl (module transfinal).
 */
 
-construct(time, 2).
-construct(ttime, 2).
-construct(sim, 1).
-construct(wait, 0).
-construct(abort, 0).
-construct(abort, 1).
-construct(stop_interrupts, 0).
-construct(halt_exec, 0).
-construct(abort_exec, 0).
-construct(break_exec, 0).
-construct(pause_exec, 0).
-construct(reset_exec, 0).
-construct(debug_exec, 0).
-construct(start_exec, 0).
+construct(time(_, _)).
+construct(ttime(_, _)).
+construct(sim(_)).
+construct(wait).
+construct(abort).
+construct(abort(_)).
+construct(stop_interrupts).
+construct(halt_exec).
+construct(abort_exec).
+construct(break_exec).
+construct(pause_exec).
+construct(reset_exec).
+construct(debug_exec).
+construct(start_exec).
 
 % time(E,S): E's first step, if found within S seconds.
 trans_c(time(E, S), H, E1, H1) :-

@@ -2,23 +2,23 @@
     Included by transfinal.pl (module transfinal).
 */
 
-construct([], 0).
-construct('[|]', 2).
-construct(?, 1).
-construct(??, 1).
-construct(ndet, 2).
-construct(wndet, 2).
-construct(rndet, 2).
-construct(if, 3).
-construct(if, 2).
-construct(while, 2).
-construct(star, 1).
-construct(star, 2).
-construct(pi, 2).
-construct(pi, 3).
-construct(rpi, 2).
-construct(rpi, 3).
-construct(for, 3).
+construct([]).
+construct([_|_]).
+construct(?(_)).
+construct(??(_)).
+construct(ndet(_, _)).
+construct(wndet(_, _)).
+construct(rndet(_, _)).
+construct(if(_, _, _)).
+construct(if(_, _)).
+construct(while(_, _)).
+construct(star(_)).
+construct(star(_, _)).
+construct(pi(_, _)).
+construct(pi(_, _, _)).
+construct(rpi(_, _)).
+construct(rpi(_, _, _)).
+construct(for(_, _, _)).
 
 final_c([], _).
 

@@ -13,11 +13,11 @@
     a dropped sim/wait), the search is made again from the current point.
 */
 
-construct(search, 1).
-construct(search, 2).
-construct(searchn, 2).
-construct(follow, 5).
-construct(commit, 0).
+construct(search(_)).
+construct(search(_, _)).
+construct(searchn(_, _)).
+construct(follow(_, _, _, _, _)).
+construct(commit).
 
 trans_c(search(E), H, E1, H1) :-
     search_step(E, H, E1, H1).

@@ -33,7 +33,7 @@ action.
 :- use_module('../eval/projector').
 :- use_module('../eval/bat', [subv/4]).
 
-:- discontiguous trans_c/4, final_c/2, construct/2.
+:- discontiguous trans_c/4, final_c/2, construct/1.
 
 :- include(golog).
 :- include(congolog).
@@ -77,9 +77,9 @@ final(E, H) :-
     !,
     final(Body, H).
 
+% construct(?Pattern): one fact per construct, indexed on the term.
 is_construct(E) :-
-    functor(E, N, A),
-    construct(N, A).
+    construct(E).
 
 proc_body(E, Body) :-
     current_predicate(user:proc/2),
