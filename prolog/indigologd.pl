@@ -80,9 +80,10 @@ message_to_codes(Message, Codes) :-
 %   of a program given on the command line. Otherwise, with a Controller
 %   text other than '', `controller(C)` is asserted in `user` (legacy
 %   files choose their main with it) and E is `proc(control(C), E)` of the
-%   newer generation when the domain has one, else `proc(main, E)`.
-%   Without either, E is the body of `proc(main, E)`. Raises an
-%   existence error when the domain has no such program.
+%   newer generation when the domain has one, else `proc(main, E)`, else
+%   what program_hook/2 gives for C. Without either, E is what
+%   program_hook/2 gives for '', else the body of `proc(main, E)`. Raises
+%   an existence error when the domain has no such program.
 main_program(_, Program, E) :-
     Program \== '',
     !,
@@ -94,10 +95,24 @@ main_program(Controller, '', E) :-
     select_controller(C),
     (   user_proc(control(C), E0)
     ->  E = E0
+    ;   user_proc(main, E0)
+    ->  E = E0
+    ;   program_hook(C, E0)
+    ->  E = E0
     ;   main_proc(E)
     ).
 main_program('', '', E) :-
-    main_proc(E).
+    (   program_hook('', E0)
+    ->  E = E0
+    ;   main_proc(E)
+    ).
+
+%!  program_hook(+Controller, -E) is semidet.
+%
+%   Multifile: a layer loaded with the daemon (prolog/legacy/) names the
+%   program E an application asks for in its own way, for Controller
+%   (a term, or '' when none was given).
+:- multifile program_hook/2.
 
 select_controller(C) :-
     catch(dynamic(user:controller/1), error(permission_error(_, _, _), _), true),
@@ -117,8 +132,22 @@ user_proc(Name, Body) :-
 
 %!  history_without(+History, +Action, -History1) is det.
 %
-%   History1 is History with every occurrence of Action removed: the cycle
-%   drops a handled `debug` or `pause` request so that its system
-%   interrupt does not fire again.
+%   History1 is History with every occurrence of Action removed, and of
+%   the requests request_alias/2 names the same: the cycle drops a handled
+%   `debug` or `pause` request so that its system interrupt does not fire
+%   again.
 history_without(History, Action, History1) :-
-    exclude(==(Action), History, History1).
+    exclude(same_request(Action), History, History1).
+
+same_request(Action, A) :-
+    (   A == Action
+    ->  true
+    ;   request_alias(Action, Alias),
+        A == Alias
+    ).
+
+%!  request_alias(?Request, ?Alias) is nondet.
+%
+%   Multifile: Alias is another name of the system request Request (the
+%   2024-25 names, given by prolog/legacy/).
+:- multifile request_alias/2.
