@@ -218,9 +218,13 @@ holds_form(goal(Steps, G), H) :-
 form(C, Form) :-
     (   ground(C)
     ->  term_hash(C, Key)
-    ;   variant_sha1(C, Key)
+    ;   term_attvars(C, [])
+    ->  variant_sha1(C, Key)
+    ;   Key = none                      % constrained variables: not kept
     ),
-    (   condition_form(Key, C0, Form0),
+    (   Key == none
+    ->  new_form(C, Form)
+    ;   condition_form(Key, C0, Form0),
         C0 =@= C
     ->  C0 = C,
         Form = Form0
