@@ -31,7 +31,25 @@ expect_eq "resume" "ok resume" "$(send 'resume.\n')"
 # Several lines without a final newline on the last one.
 expect_eq "last line without newline" "ok heat" "$(send 'heat')"
 
+# A port already taken is a start-up error (exit status 2), not a silent run.
+set +e
+timeout 10 "$INDIGOLOGD" "$SOURCE_DIR/tests/e2e/exog/waiting_agent.pl" --exog-port "$PORT" \
+    >/dev/null 2>"$WORK/second.err"
+status=$?
+set -e
+expect_eq "exit status with the port taken" 2 "$status"
+grep -q "ERROR exog: cannot listen on port $PORT" "$WORK/second.err" || fail "no error line: $(cat "$WORK/second.err")"
+
 stop_daemon_with_halt
+
+# Without --exog-port there is no port at all.
+"$INDIGOLOGD" "$SOURCE_DIR/tests/e2e/exog/waiting_agent.pl" >/dev/null 2>"$WORK/noport.err" &
+noport=$!
+sleep 1
+kill "$noport"
+wait "$noport" 2>/dev/null || true
+grep -q "exogenous port" "$WORK/noport.err" && fail "a port was opened without --exog-port"
+grep -q "waiting for an exogenous action" "$WORK/noport.err" || fail "the daemon did not run: $(cat "$WORK/noport.err")"
 
 terms=$(exog_terms)
 expected_terms='on(3)
