@@ -890,9 +890,15 @@ remember(A) :-
         assertz(db_sensed(S, O))
     ;   true
     ),
+    remember_executed(A).
+
+% The rolled-past actions are kept once each, most recent first, so that
+% haveExecuted/1 finds them in the order a full history would.
+remember_executed(A) :-
     executed_key(A, Key),
-    (   db_executed(Key, A0),
+    (   clause(db_executed(Key, A0), true, Ref),
         A0 =@= A
-    ->  true
-    ;   assertz(db_executed(Key, A))
-    ).
+    ->  erase(Ref)
+    ;   true
+    ),
+    asserta(db_executed(Key, A)).

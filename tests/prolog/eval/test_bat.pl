@@ -140,6 +140,12 @@ test(have_executed_after_roll) :-
     set_roll_policy(roll(0, 0, 0)), initializeDB, roll_db([tick, move(r1, x)], H),
     H == [], eval(haveExecuted(move(r1, x)), H, true), eval(haveExecuted(tick), H, true),
     \+ eval(haveExecuted(pick(box)), H, true).
+test(have_executed_order_after_roll, [true(L1 == L2)]) :-
+    H = [move(r1, a), move(r1, b), tick, move(r1, a), move(r1, c)],
+    set_roll_policy(off), initializeDB,
+    findall(P, eval(haveExecuted(move(r1, P)), H, true), L0), list_to_set(L0, L1),
+    set_roll_policy(roll(0, 0, 1)), initializeDB, roll_db(H, H1),
+    findall(P, eval(haveExecuted(move(r1, P)), H1, true), L3), list_to_set(L3, L2).
 test(sensed_after_roll, [true(S == kitchen)]) :-
     set_roll_policy(roll(0, 0, 0)), initializeDB,
     roll_db([e(sense_pos(r1), kitchen), sense_pos(r1)], H), sensed(sense_pos(r1), S, H).
