@@ -768,25 +768,23 @@ roll_policy(P) :-
 update_policy :-
     roll_policy(P),
     (   P = roll(L, M, N)
-    ->  set_flag(bat_rolling, 1),
-        set_flag(bat_roll_l, L),
-        set_flag(bat_roll_m, M),
-        set_flag(bat_roll_n, N)
-    ;   set_flag(bat_rolling, 0)
-    ).
+    ->  true
+    ;   L = -1, M = -1, N = -1
+    ),
+    set_flag(bat_roll_l, L),
+    set_flag(bat_roll_m, M),
+    set_flag(bat_roll_n, N).
 
-% The policy in force is kept in flags: read at every step.
-rolling(L, M, N) :-
-    get_flag(bat_rolling, 1),
-    get_flag(bat_roll_l, L),
-    get_flag(bat_roll_m, M),
-    get_flag(bat_roll_n, N).
+% The policy in force is kept in flags, read at every step; -1 when off.
+roll_limit(Which, Limit) :-
+    get_flag(Which, Limit),
+    Limit >= 0.
 
 %!  must_roll(+H) is semidet.
 %
 %   The history is longer than the policy's M: roll_db/2 must be called.
 must_roll(H) :-
-    rolling(_, M, _),
+    roll_limit(bat_roll_m, M),
     longer_than(H, M).
 
 %!  can_roll(+H) is semidet.
@@ -794,7 +792,7 @@ must_roll(H) :-
 %   The history is longer than the policy's L: rolling is worth it when
 %   there is idle time.
 can_roll(H) :-
-    rolling(L, _, _),
+    roll_limit(bat_roll_l, L),
     longer_than(H, L).
 
 longer_than([_|H], N) :-
@@ -810,7 +808,7 @@ longer_than([_|H], N) :-
 %   the policy; all of H is kept when rolling is off); H1 is those N.
 roll_db(H, H1) :-
     ensure_initialized,
-    (   rolling(_, _, N)
+    (   roll_limit(bat_roll_n, N)
     ->  split_history(N, H, H1, Old),
         reverse(Old, Chrono),
         progress_all(Chrono),
