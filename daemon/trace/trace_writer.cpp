@@ -49,6 +49,7 @@ void TraceWriter::record(const std::string& kind, nlohmann::ordered_json fields)
 
 void TraceWriter::action(const std::string& term, const std::string& device, long number,
                          const std::optional<std::string>& outcome) {
+    if (!out_) return;
     nlohmann::ordered_json fields = {{"term", term}, {"device", device}, {"n", number}};
     if (outcome) fields["outcome"] = *outcome;
     record("action", std::move(fields));
@@ -56,6 +57,7 @@ void TraceWriter::action(const std::string& term, const std::string& device, lon
 
 void TraceWriter::exog(const std::string& term, const std::string& source,
                        std::chrono::system_clock::time_point arrived) {
+    if (!out_) return;
     record("exog", {{"term", term}, {"source", source}, {"arrived", iso8601(arrived)}});
 }
 

@@ -18,7 +18,8 @@ asks before and after it has an action executed.
 %   how_to_execute/3. With no such clause, the embedded device `internal`
 %   executes the action itself.
 action_route(Action, Device, Code) :-
-    catch(user:how_to_execute(Action, Device, Code), error(existence_error(procedure, _), _), fail),
+    current_predicate(user:how_to_execute/3),   % no exception per action when absent
+    user:how_to_execute(Action, Device, Code),
     !.
 action_route(Action, internal, Action).
 

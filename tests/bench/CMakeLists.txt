@@ -5,5 +5,10 @@ foreach(source ${BENCH_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE indigolog_core)
-  target_compile_definitions(${name} PRIVATE TEST_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  target_compile_definitions(${name} PRIVATE TEST_BINARY_DIR="${CMAKE_BINARY_DIR}" TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endforeach()
+
+# em_roundtrip_bench drives the simulator device as a child process.
+if(TARGET em_roundtrip_bench AND TARGET indigolog-simulator)
+  add_dependencies(em_roundtrip_bench indigolog-simulator)
+endif()
