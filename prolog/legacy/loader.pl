@@ -1,0 +1,232 @@
+:- module(legacy_loader,
+          [ legacy_component/2,       % +Spec, -Component
+            component_file/2,         % ?Component, -File
+            config_dir/2,             % +Name, -File
+            component_loaded/1,       % ?Component
+            loaded_by/2               % ?Component, ?File
+          ]).
+/** <module> Loading legacy main files unchanged
+
+Main files of the 2002-2015 system load the system by relative path
+(`:- consult('../../Interpreters/indigolog')`, `:- include('../../lib/systemvar')`,
+`:- ['../../Env/dev_managers']`, ...); those of the 2024-25 system load
+`config.pl` and then `:- dir(Name, F), consult(F)`. Both kinds of loads are
+recognized here by the last components of the path, whatever prefix they
+carry and whether the file exists, and are resolved to indigologd's own
+components: a file of prolog/legacy/system/ (or our own prolog/legacy/lib/
+library) loaded once into `user`. Every other file loads as usual, relative
+to the file that names it.
+
+Once the legacy system is loaded, clauses of one predicate spread over a
+file are no warning (legacy loaders never complained), and
+`:- initialization(main)` does not run main/0: the controller comes from
+the daemon's command line.
+*/
+
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+
+:- dynamic loaded_component/1, loader/2.
+
+%!  legacy_component(+Spec, -Component) is semidet.
+%
+%   Spec (an atom or string naming a file, as a load directive gives it)
+%   names the legacy system Component: `indigolog`, `transfinal`,
+%   `vanilla`, `env_man`, `dev_managers`, `eval_bat`, `eval_know`,
+%   `systemvar`, `config` or `alpha_star`.
+legacy_component(Spec, Component) :-
+    spec_parts(Spec, Parts),
+    append(_, [Dir, Name], Parts),
+    downcase_atom(Dir, LowerDir),
+    system_file(LowerDir, Name, Component),
+    !.
+
+spec_parts(Spec, Parts) :-
+    (   atom(Spec) -> Atom = Spec
+    ;   string(Spec) -> atom_string(Atom, Spec)
+    ),
+    file_name_extension(Base, Ext, Atom),
+    memberchk(Ext, ['', pl]),
+    atomic_list_concat(Parts, /, Base).
+
+%   system_file(Directory, Name, Component): the files of both
+%   distributions, by their directory (lower case) and base name.
+system_file(lib,          systemvar,              systemvar).
+system_file(lib,          common,                 systemvar).
+system_file(lib,          tools_swi,              systemvar).
+system_file(lib,          eclipse_swi,            systemvar).
+system_file(lib,          utils,                  systemvar).
+system_file(lib,          alpha_star,             alpha_star).
+system_file(interpreters, indigolog,              indigolog).
+system_file(interpreters, indigolog_plain,        indigolog).
+system_file(interpreters, transfinal,             transfinal).
+system_file(interpreters, 'indigolog-vanilla_swi', vanilla).
+system_file(interpreters, 'indigolog-vanilla',    vanilla).
+system_file(interpreters, indigolog_vanilla,      vanilla).
+system_file(env,          env_man,                env_man).
+system_file(env,          dev_managers,           dev_managers).
+system_file(devices,      env_man,                env_man).
+system_file(devices,      dev_managers,           dev_managers).
+system_file(eval,         evalbat,                eval_bat).
+system_file(eval,         eval_bat,               eval_bat).
+system_file(eval,         evalknow,               eval_know).
+system_file(eval,         eval_know,              eval_know).
+system_file('..',         config,                 config).
+
+%!  component_file(?Component, -File) is nondet.
+%
+%   File is the absolute path of the file that stands for Component.
+component_file(Component, File) :-
+    component_path(Component, Relative),
+    module_property(legacy_loader, file(Here)),
+    file_directory_name(Here, Dir),
+    directory_file_path(Dir, Relative, File).
+
+component_path(alpha_star, 'lib/alpha_star.pl') :- !.
+component_path(Component, Path) :-
+    component(Component),
+    atomic_list_concat([system, /, Component, '.pl'], Path).
+
+component(systemvar).
+component(config).
+component(indigolog).
+component(transfinal).
+component(vanilla).
+component(env_man).
+component(dev_managers).
+component(eval_bat).
+component(eval_know).
+
+%!  config_dir(+Name, -File) is semidet.
+%
+%   dir/2 of the 2024-25 `config.pl`: File is the file standing for the
+%   component the configuration calls Name. Fails for names it never had.
+config_dir(Name, File) :-
+    atom(Name),
+    config_name(Name, Component),
+    !,
+    component_file(Component, File).
+
+config_name(indigolog,       indigolog).
+config_name(indigolog_plain, indigolog).
+config_name(indigolog_vanilla, vanilla).
+config_name(transfinal,      transfinal).
+config_name(eval_bat,        eval_bat).
+config_name(evalbat,         eval_bat).
+config_name(eval_know,       eval_know).
+config_name(evalknow,        eval_know).
+config_name(env_man,         env_man).
+config_name(dev_managers,    dev_managers).
+config_name(utils,           systemvar).
+config_name(tools,           systemvar).
+config_name(common,          systemvar).
+config_name(systemvar,       systemvar).
+config_name(alpha_star,      alpha_star).
+
+%!  component_loaded(?Component) is nondet.
+%
+%   Component has been loaded (its file's directives have run).
+component_loaded(Component) :-
+    loaded_component(Component).
+
+%!  loaded_by(?Component, ?File) is nondet.
+%
+%   The file File (being) loaded named the system Component.
+loaded_by(Component, File) :-
+    loader(Component, File).
+
+note_loader(Component) :-
+    (   prolog_load_context(source, File),
+        \+ loader(Component, File)
+    ->  assertz(loader(Component, File))
+    ;   true
+    ).
+
+%   Called by the files of system/ when they load.
+:- public note_component/1.
+note_component(Component) :-
+    (   loaded_component(Component)
+    ->  true
+    ;   assertz(loaded_component(Component))
+    ).
+
+%   Called by system/eval_know.pl: the possible-values projector, when
+%   indigologd has it.
+:- public select_projector/1.
+select_projector(Name) :-
+    (   projector_available(Name)
+    ->  projector:set_projector(Name)
+    ;   print_message(warning, format("legacy: the ~w projector is not available; \c
+                                       keeping ~w", [Name, bat]))
+    ).
+
+projector_available(Name) :-
+    current_module(projector),
+    module_property(projector, file(File)),
+    file_directory_name(File, Dir),
+    atomic_list_concat([Dir, /, Name, '.pl'], Path),
+    exists_file(Path).
+
+                 /*******************************
+                 *            HOOKS             *
+                 *******************************/
+
+:- multifile user:prolog_load_file/2.
+
+% consult/1, ensure_loaded/1, [F], load_files/2 of a system file.
+user:prolog_load_file(_:Spec, _Options) :-
+    legacy_component(Spec, Component),
+    load_component(Component).
+
+load_component(Component) :-
+    note_loader(Component),
+    component_file(Component, File),
+    load_files(user:File, [if(not_loaded), silent(true)]).
+
+:- multifile user:term_expansion/2.
+
+% include/1 of a system file, and the directives of a legacy main file
+% that would run or prompt at load time.
+user:term_expansion((:- Directive), Expanded) :-
+    legacy_directive(Directive, Expanded).
+
+legacy_directive(include(Spec), (:- legacy_loader:include_component(Component))) :-
+    legacy_component(Spec, Component).
+legacy_directive(initialization(Goal), []) :-
+    entry_goal(Goal),
+    legacy_source.
+legacy_directive(initialization(Goal, _When), []) :-
+    entry_goal(Goal),
+    legacy_source.
+legacy_directive(main, []) :-
+    legacy_source.
+
+:- public include_component/1.
+include_component(Component) :-
+    load_component(Component).
+
+%   The goals that start an application by hand: the daemon runs it.
+entry_goal(main).
+entry_goal(user:main).
+
+%   A file that loads the legacy system is being loaded (or was).
+legacy_source :-
+    loaded_component(_).
+
+:- multifile user:message_hook/3.
+
+% The legacy files spread the clauses of a predicate over a file and
+% their loaders never complained: no warning for that once the legacy
+% system is loaded. Every other warning is printed as usual.
+user:message_hook(discontiguous(_, _), warning, _Lines) :-
+    legacy_source.
+
+                 /*******************************
+                 *           dir/2              *
+                 *******************************/
+
+:- multifile user:dir/2.
+:- dynamic user:dir/2.
+
+user:dir(Name, File) :-
+    config_dir(Name, File).

@@ -1,0 +1,14 @@
+/*  Stands for the vanilla interpreter (Interpreters/indigolog-vanilla_swi.pl):
+    indigologd's cycle runs the program; the application's own execute/2
+    and exog_occurs/1 run in the vanilla device (prolog/legacy/vanilla.pl).
+*/
+:- legacy_loader:note_component(indigolog).
+:- legacy_loader:note_component(vanilla).
+
+:- multifile exog_action/1.
+exog_action(A) :- legacy_entry:system_exog_action(A).
+
+load_device(vanilla, Command, [Host, Port]) :-
+    legacy_vanilla:vanilla_device_command(Host, Port, Command).
+
+how_to_execute(Action, vanilla, Action).
