@@ -1,6 +1,7 @@
 #include "cycle/cycle.hpp"
 
 #include <chrono>
+#include <cmath>
 
 #include "log/log.hpp"
 #include "prolog/frame.hpp"
@@ -177,7 +178,7 @@ Cycle::StepKind Cycle::compute_step(term_t next_program, term_t next_history) {
     } catch (const PrologError& error) {
         queue_.end_step(interrupt_);
         if (!error.interrupted()) throw;
-        log::debug("cycle") << "step interrupted by an exogenous event";
+        note_interrupt();
         return StepKind::interrupted;
     }
 }
@@ -317,6 +318,22 @@ void Cycle::execute_domain_action(term_t action, term_t history_with_action, ter
     if (!handle_sensing_.call(sensed))
         throw PrologError("handle_sensing/4 failed for " + order.action + " = " + reading);
     prolog::put(next_history, sensed + 3);
+}
+
+void Cycle::note_interrupt() {
+    auto left = std::chrono::steady_clock::now();
+    std::optional<em::ExogEvent> cause = queue_.oldest();
+    if (!cause) {
+        log::debug("cycle") << "step interrupted (stop request)";
+        return;
+    }
+    // From the moment the event was read to the moment the step is left.
+    double latency_us = std::chrono::duration<double, std::micro>(left - cause->received).count();
+    log::debug("cycle") << "step interrupted by " << cause->text << " after " << latency_us << " us";
+    if (trace_.enabled())
+        trace_.record("interrupt", {{"term", cause->text},
+                                    {"source", cause->source},
+                                    {"latency_us", std::round(latency_us * 10) / 10}});
 }
 
 void Cycle::wait_for_exogenous_event() {

@@ -53,6 +53,7 @@ private:
     void execute_domain_action(term_t action, term_t history_with_action, term_t next_history);
     // as_given: the --program text when there is one; else proc(main, _).
     void start_main_program(bool as_given);
+    void note_interrupt();
     void wait_for_exogenous_event();
     void hold_while_paused();
     void snapshot(term_t history);

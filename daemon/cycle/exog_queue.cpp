@@ -22,6 +22,12 @@ std::size_t ExogQueue::size() const {
     return events_.size();
 }
 
+std::optional<em::ExogEvent> ExogQueue::oldest() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (events_.empty()) return std::nullopt;
+    return events_.front();
+}
+
 bool ExogQueue::begin_step(prolog::StepInterrupt& interrupt) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!events_.empty()) return false;

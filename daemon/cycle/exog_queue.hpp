@@ -5,6 +5,7 @@
 #include <deque>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 #include "em/exog_sink.hpp"
@@ -19,6 +20,9 @@ public:
     // Cycle thread: all pending events, oldest first.
     std::vector<em::ExogEvent> take_all();
     std::size_t size() const;
+    // When the oldest pending event was received, and its text (for the
+    // interrupt's latency); nullopt when nothing is pending.
+    std::optional<em::ExogEvent> oldest() const;
 
     // Starts an interruptible step unless events are already waiting (then
     // false: absorb them first). Together with push() under one lock, no

@@ -149,7 +149,9 @@ TEST_F(CycleTest, DebugExecWritesASnapshot) {
     EXPECT_EQ(r.status, cycle::RunStatus::final);
     EXPECT_EQ(r.executed, "a b");
     EXPECT_TRUE(contains(r.trace, R"j("kind":"debug")j")) << r.trace;
-    EXPECT_TRUE(contains(r.trace, R"j("history":"[a]")j")) << r.trace;
+    // The fluents' values after a: count was incremented once.
+    EXPECT_TRUE(contains(r.trace, R"j("fluents":["count-1")j")) << r.trace;
+    EXPECT_TRUE(contains(r.trace, R"j("program":"[b]")j")) << r.trace;
 }
 
 TEST_F(CycleTest, ResetExecRestartsMain) {

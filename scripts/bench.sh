@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Every benchmark, one `name: value unit` line per figure (issues name the
+# targets). Builds first if needed. Machines here are noisy: run on an idle
+# machine and compare figures from the same run.
+#
+#   scripts/bench.sh              all of them
+#   scripts/bench.sh step exog    only those whose name contains a word given
+set -euo pipefail
+cd "$(dirname "$0")/.."
+if [ ! -f build/CMakeCache.txt ]; then cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null; fi
+cmake --build build -j"$(nproc 2>/dev/null || echo 2)" >/dev/null
+export INDIGOLOGD=$PWD/build/indigologd SOURCE_DIR=$PWD BUILD_DIR=$PWD/build
+
+FILTER=("$@")
+wanted() {  # NAME: run it when no filter is given, or when a filter word matches
+  [ ${#FILTER[@]} -eq 0 ] && return 0
+  for w in "${FILTER[@]}"; do case "$1" in *"$w"*) return 0 ;; esac; done
+  return 1
+}
+
+# Figures printed as `name value` or `name: value [unit]` become `name: value unit`.
+normalize() {
+  awk '
+    /^[a-z0-9_]+:? +-?[0-9][0-9.e+]*( |$)/ {
+      name = $1; sub(/:$/, "", name); value = $2; unit = $3
+      if (unit == "") {
+        if (name ~ /_us(_|$)/) unit = "us"
+        else if (name ~ /_ms(_|$)/) unit = "ms"
+        else if (name ~ /_per_s$/) unit = "1/s"
+        else if (name ~ /rate|ratio/) unit = "ratio"
+        else unit = "count"
+      }
+      printf "%s: %s %s\n", name, value, unit
+    }'
+}
+
+run() {  # NAME COMMAND...
+  local name=$1; shift
+  wanted "$name" || return 0
+  echo "# $name" >&2
+  "$@" 2>/dev/null | normalize || echo "# $name failed" >&2
+}
+
+run step build/tests/bench/step_bench
+[ -x build/tests/bench/em_roundtrip_bench ] && run em build/tests/bench/em_roundtrip_bench
+[ -x build/tests/bench/exog_ingest_bench ] && run exog build/tests/bench/exog_ingest_bench
+[ -f tests/bench/exog_ingest_daemon.sh ] && run exog_daemon bash tests/bench/exog_ingest_daemon.sh
+run interrupt bash tests/bench/interrupt_latency.sh
+[ -f scripts/wumpus-batch.sh ] && run wumpus bash scripts/wumpus-batch.sh
+exit 0

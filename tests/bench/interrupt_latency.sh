@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# interrupt_latency_us_p50 / _p99: from the moment an event line is read from
+# the exogenous port to the moment the cycle has left the aborted step, with
+# the step busy in a deep search; over EVENTS events (default 1000) sent with
+# nc, one every few milliseconds. Prints `name: value unit` lines.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+daemon=${INDIGOLOGD:-build/indigologd}
+events=${EVENTS:-1000}
+tmp=$(mktemp -d)
+trap 'kill "$pid" 2>/dev/null || true; rm -rf "$tmp"' EXIT
+
+port=$(( 20000 + RANDOM % 20000 ))
+"$daemon" tests/bench/interrupt_domain.pl --exog-port "$port" --trace "$tmp/trace.jsonl" \
+  --log-level warn 2>"$tmp/log" &
+pid=$!
+for _ in $(seq 100); do nc -z 127.0.0.1 "$port" 2>/dev/null && break; sleep 0.05; done
+sleep 0.3  # let the first search start
+for i in $(seq "$events"); do echo "tick"; sleep 0.004; done | nc -q 2 127.0.0.1 "$port" > "$tmp/replies"
+sleep 0.3
+kill -TERM "$pid"; wait "$pid" || true
+
+ok=$(grep -c '^ok tick' "$tmp/replies" || true)
+sed -n 's/.*"kind":"interrupt".*"latency_us":\([0-9.]*\).*/\1/p' "$tmp/trace.jsonl" | sort -n > "$tmp/lat"
+n=$(wc -l < "$tmp/lat")
+in_history=$(grep -c '"kind":"exog","term":"tick"' "$tmp/trace.jsonl" || true)
+if [ "$n" -eq 0 ]; then echo "interrupt bench: no interrupts recorded" >&2; cat "$tmp/log" >&2; exit 1; fi
+pick() { sed -n "$(( ($1 * n + 99) / 100 ))p" "$tmp/lat"; }
+echo "interrupt_events_sent: $events events"
+echo "interrupt_events_accepted: $ok events"
+echo "interrupt_events_in_history: $in_history events"
+echo "interrupt_count: $n interrupts"
+echo "interrupt_latency_us_p50: $(pick 50) us"
+echo "interrupt_latency_us_p99: $(pick 99) us"
+echo "interrupt_latency_us_max: $(tail -1 "$tmp/lat") us"
