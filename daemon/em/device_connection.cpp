@@ -33,8 +33,9 @@ void DeviceConnection::prefer_framing(Framing framing) {
     asio::post(socket_.get_executor(), [self, framing] { self->preferred_ = framing; });
 }
 
-Framing DeviceConnection::write_framing() const {
-    return decoder_.framing() != Framing::unknown ? decoder_.framing() : preferred_;
+Framing DeviceConnection::write_framing() {
+    if (written_ == Framing::unknown) written_ = decoder_.framing() != Framing::unknown ? decoder_.framing() : preferred_;
+    return written_;
 }
 
 void DeviceConnection::read_more() {

@@ -35,7 +35,10 @@ public:
     void send(const Message& message);
     void close(const std::string& reason);
 
-    // The framing to write in until the device's own bytes show its framing.
+    // The framing to write in when the first frame goes out before the
+    // device's own bytes have shown its framing. Once something is written,
+    // the framing of this direction never changes: a device that has read
+    // one framing keeps reading it.
     void prefer_framing(Framing framing);
     // For log lines: the device name once bound, else the peer address.
     // label() is for the io thread (handlers).
@@ -48,7 +51,7 @@ private:
     void handle_bytes(std::size_t n);
     void write_next();
     void closed(const std::string& reason);
-    Framing write_framing() const;
+    Framing write_framing();
 
     boost::asio::ip::tcp::socket socket_;
     FrameDecoder decoder_;
@@ -56,6 +59,7 @@ private:
     std::array<char, 16 * 1024> read_buffer_{};
     std::deque<std::string> write_queue_;
     Framing preferred_ = Framing::legacy_term;
+    Framing written_ = Framing::unknown;  // fixed by the first frame sent
     std::string label_;
     long bad_frames_ = 0;
     bool closed_ = false;
