@@ -31,7 +31,7 @@ struct EnvironmentManager::Pending {
 };
 
 struct EnvironmentManager::Io {
-    asio::io_context context;
+    asio::io_context context{1};  // one thread runs it: no locking inside Asio
     asio::executor_work_guard<asio::io_context::executor_type> work{asio::make_work_guard(context)};
     asio::ip::tcp::acceptor acceptor{context};
     asio::steady_timer process_timer{context};
@@ -130,7 +130,7 @@ void EnvironmentManager::on_message(const std::shared_ptr<DeviceConnection>& con
             on_hello(connection, message.device);
             return;
         case MessageType::sensing: {
-            std::lock_guard<std::mutex> lock(mutex_);
+            std::unique_lock<std::mutex> lock(mutex_);
             const Device* device = device_of_locked(connection);
             if (!device) {
                 log::warn("em") << "sensing from unbound connection " << connection->label() << " dropped";
@@ -146,6 +146,7 @@ void EnvironmentManager::on_message(const std::shared_ptr<DeviceConnection>& con
             } else {
                 it->second.done = true;
                 it->second.outcome = message.text;
+                lock.unlock();  // the woken caller needs the lock at once
                 changed_.notify_all();
             }
             return;

@@ -21,11 +21,13 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-double median_us(std::vector<double> v) {
+double quantile_us(std::vector<double> v, double q) {
     if (v.empty()) return 0;
-    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-    return v[v.size() / 2];
+    const std::size_t at = std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()));
+    std::nth_element(v.begin(), v.begin() + at, v.end());
+    return v[at];
 }
+double median_us(std::vector<double> v) { return quantile_us(std::move(v), 0.5); }
 
 }  // namespace
 
@@ -66,6 +68,8 @@ int main(int argc, char** argv) {
     const double last = median_us({trips.end() - tenth, trips.end()});
     std::printf("actions %ld framing %s failed %ld seconds %.3f first_tenth_us %.1f last_tenth_us %.1f\n", actions,
                 framing.c_str(), failed, seconds, first, last);
+    std::printf("p90_us %.1f p99_us %.1f mean_us %.1f\n", quantile_us(trips, 0.9), quantile_us(trips, 0.99),
+                seconds * 1e6 / actions);
     std::printf("em_roundtrip_us %.1f\n", median_us(trips));
     std::printf("em_actions_per_s %.0f\n", failed == 0 ? actions / seconds : 0.0);
     return failed == 0 ? 0 : 1;
