@@ -21,17 +21,11 @@ DeviceConnection::DeviceConnection(asio::ip::tcp::socket socket, FrameLimits lim
 
 void DeviceConnection::start() { read_more(); }
 
-void DeviceConnection::set_label(const std::string& label) {
-    auto self = shared_from_this();
-    asio::post(socket_.get_executor(), [self, label] { self->label_ = label; });
-}
+void DeviceConnection::set_label(const std::string& label) { label_ = label; }
 
 std::string DeviceConnection::label() const { return label_; }
 
-void DeviceConnection::prefer_framing(Framing framing) {
-    auto self = shared_from_this();
-    asio::post(socket_.get_executor(), [self, framing] { self->preferred_ = framing; });
-}
+void DeviceConnection::prefer_framing(Framing framing) { preferred_ = framing; }
 
 Framing DeviceConnection::write_framing() {
     if (written_ == Framing::unknown) written_ = decoder_.framing() != Framing::unknown ? decoder_.framing() : preferred_;

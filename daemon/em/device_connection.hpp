@@ -35,13 +35,13 @@ public:
     void send(const Message& message);
     void close(const std::string& reason);
 
+    // io thread only (the owner's handlers), before or after start():
     // The framing to write in when the first frame goes out before the
     // device's own bytes have shown its framing. Once something is written,
     // the framing of this direction never changes: a device that has read
     // one framing keeps reading it.
     void prefer_framing(Framing framing);
     // For log lines: the device name once bound, else the peer address.
-    // label() is for the io thread (handlers).
     void set_label(const std::string& label);
     std::string label() const;
     long bad_frames() const { return bad_frames_; }

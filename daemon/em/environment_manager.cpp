@@ -31,7 +31,7 @@ struct EnvironmentManager::Pending {
 };
 
 struct EnvironmentManager::Io {
-    asio::io_context context{1};  // one thread runs it: no locking inside Asio
+    asio::io_context context;
     asio::executor_work_guard<asio::io_context::executor_type> work{asio::make_work_guard(context)};
     asio::ip::tcp::acceptor acceptor{context};
     asio::steady_timer process_timer{context};

@@ -55,7 +55,10 @@ Decoded decode_parts(const std::string& type, const std::vector<std::string>& ar
         // legacy: execute, N, T, C;  2024-25: execute(N, C)
         if (args.size() != (legacy ? 3u : 2u)) return arity_error();
         if (!parse_number(args[0], &m.number)) return refuse("action number is not an integer: " + args[0]);
-        if (legacy) m.sensing_action = leading_functor(args[1]) == "sensing";
+        // The 2024-25 order carries no action type: every action may be a
+        // sensing one there, so the device answers with its best outcome
+        // (the EM ignores the outcome of an action that senses nothing).
+        m.sensing_action = legacy ? leading_functor(args[1]) == "sensing" : true;
         m.text = args.back();
         return accept(std::move(m));
     }

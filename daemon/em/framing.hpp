@@ -23,7 +23,7 @@ const char* message_type_name(MessageType type);
 struct Message {
     MessageType type = MessageType::terminate;
     long number = 0;              // execute, sensing: the EM's action number
-    bool sensing_action = false;  // execute: action type `sensing` (else `nonsensing`)
+    bool sensing_action = false;  // execute: action type `sensing` (always, in the 2024-25 framing)
     std::string text;             // execute: code; sensing: outcome; exog: code (term text)
     std::string action;           // sensing in the 2024-25 framing: the action's code, if given
     std::string device;           // hello: device name; term frames: the sender, if any

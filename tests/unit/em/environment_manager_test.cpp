@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "em/device_process.hpp"
 #include "em/environment_manager.hpp"
 
 using namespace indigologd::em;
@@ -327,6 +328,36 @@ TEST(EnvironmentManager, OversizeFrameClosesTheConnectionAndKillsTheDevice) {
     ASSERT_TRUE(em.start_device(spec("big", kSimulator + " default=" + big)));
     EXPECT_TRUE(em.execute(order("big", "look(1)")).failed());
     EXPECT_TRUE(events.has("big died"));
+}
+
+TEST(EnvironmentManager, DeviceStartedElsewhereIsBoundByItsHello) {
+    EventLog events;
+    EnvironmentManager em(quick_config(), nullptr, nullptr, std::ref(events));
+    const std::string port = std::to_string(em.port());
+    auto visitor = DeviceProcess::spawn(kSimulator + " --json name=visitor default=v port=" + port, false);
+    const auto start = Clock::now();
+    while (!em.device_alive("visitor") && elapsed_ms(start) < 3000) std::this_thread::sleep_for(10ms);
+    ASSERT_TRUE(em.device_alive("visitor"));
+    EXPECT_TRUE(events.has("visitor connected"));
+    EXPECT_EQ(em.execute(order("visitor", "look(1)")).outcome, "v");
+    // A second device saying the same name is refused; the first keeps working.
+    auto twin = DeviceProcess::spawn(kSimulator + " --json name=visitor default=w port=" + port, false);
+    EXPECT_TRUE(twin->wait_exit(3000ms));
+    EXPECT_EQ(em.execute(order("visitor", "look(2)")).outcome, "v");
+}
+
+TEST(EnvironmentManager, LaunchCallbackStartsADeviceWithoutCommand) {
+    EnvironmentManager em(quick_config(), nullptr, nullptr);
+    std::unique_ptr<DeviceProcess> process;
+    const DeviceSpec launched = spec("launched", "", DeviceSpec::AddressArgs::none, Framing::modern_term);
+    EXPECT_TRUE(em.start_device(launched, [&] {
+        process = DeviceProcess::spawn(kSimulator + " default=l --port " + std::to_string(em.port()), false);
+        return true;
+    }));
+    EXPECT_EQ(em.execute(order("launched", "look(1)")).outcome, "l");
+    const auto start = Clock::now();
+    EXPECT_FALSE(em.start_device(spec("refused", ""), [] { return false; }));
+    EXPECT_LT(elapsed_ms(start), 100);
 }
 
 TEST(DeviceSpec, CommandLines) {
