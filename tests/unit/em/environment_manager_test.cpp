@@ -360,6 +360,32 @@ TEST(EnvironmentManager, LaunchCallbackStartsADeviceWithoutCommand) {
     EXPECT_LT(elapsed_ms(start), 100);
 }
 
+TEST(EnvironmentManager, SimulatorReportsLinesFromItsStdinAsExogenous) {
+    CollectingSink sink;
+    EnvironmentManager em(quick_config(), nullptr, &sink);
+    ASSERT_TRUE(em.start_device(spec("typed", "printf 'on(3).\\n\\nheat\\n' | " + kSimulator)));
+    const auto events = sink.wait_for(2);
+    ASSERT_EQ(events.size(), 2u);
+    EXPECT_EQ(events[0].text, "on(3)");
+    EXPECT_EQ(events[1].text, "heat");
+}
+
+TEST(EnvironmentManager, ElevatorRandomEventsRepeatWithTheSeed) {
+    auto run = [](const std::string& seed) {
+        CollectingSink sink;
+        EnvironmentManager em(quick_config(), nullptr, &sink);
+        EXPECT_TRUE(em.start_device(spec("elevator", kElevator + " floors=20 random_ms=5 seed=" + seed)));
+        std::vector<std::string> codes;
+        for (const auto& e : sink.wait_for(6)) codes.push_back(e.text);
+        codes.resize(std::min<std::size_t>(codes.size(), 6));
+        return codes;
+    };
+    const auto first = run("7");
+    EXPECT_EQ(first.size(), 6u);
+    EXPECT_EQ(run("7"), first);
+    EXPECT_NE(run("8"), first);
+}
+
 TEST(DeviceSpec, CommandLines) {
     EXPECT_EQ(device_command_line(spec("a", "dev"), "127.0.0.1", 80), "dev host=127.0.0.1 port=80");
     EXPECT_EQ(device_command_line(spec("a", "dev", DeviceSpec::AddressArgs::modern), "h", 80),
