@@ -16,6 +16,7 @@ changed.
 :- use_module(loader, []).
 :- use_module(entry, []).
 :- use_module(devices, []).
+:- use_module(vanilla, []).
 :- user:use_module(lib/tools).
 :- user:use_module(entry, [indigolog/0, indigolog/1]).
 :- user:use_module(devices, [device_manager/4]).

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# A file written for the vanilla interpreter runs unchanged: it defines
+# execute/2 and exog_occurs/1 itself (and uses prim_fluent/1); the daemon
+# runs them in the `vanilla` device (prolog/legacy/vanilla_device.pl).
+# Its sensing outcome (look(4) -> on) and its exogenous call from floor 1,
+# after the fifth action, shape the exact action trace.
+source "$(dirname "$0")/../lib/common.sh"
+
+trace="$E2E_TMP/trace.jsonl"
+sleep 30 | timeout 30 "$INDIGOLOGD" tests/legacy/gen2002/Examples/ElevatorVanilla/elevator.pl \
+  --trace "$trace" >"$E2E_TMP/out" 2>"$E2E_TMP/log" || fail "exit $? (log: $(cat "$E2E_TMP/log"))"
+expect_eq "actions" \
+  "look(4) down open off(2) close down open off(1) close up up up open off(4) close up open off(5) close down down down down open" \
+  "$(trace_terms action "$trace")"
+grep -q '"term":"look(4)","device":"vanilla","n":1,"outcome":"on"' "$trace" || fail "sensing by execute/2"
+expect_eq "exogenous" "on(1)" "$(trace_terms exog "$trace")"
+grep -q '"kind":"exog","term":"on(1)","source":"vanilla"' "$trace" || fail "exog_occurs/1 not the source"
+grep -q '"kind":"end","term":"\[\]","status":"final","history_length":25' "$trace" || fail "end: $(grep '"end"' "$trace")"
+grep -q 'Executing action: look(4)' "$E2E_TMP/out" "$E2E_TMP/log" || fail "the file's own execute/2 did not run"
+pass "vanilla elevator"
