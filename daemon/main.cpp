@@ -45,6 +45,7 @@ struct Options {
     std::string trace_path;
     std::string log_level = "info";
     int exog_port = -1;  // off unless given
+    em::ExogServerConfig exog_limits;
 };
 
 void add_options(CLI::App& app, Options& options) {
@@ -91,6 +92,22 @@ void add_options(CLI::App& app, Options& options) {
                    "Exogenous-event port on 127.0.0.1 for nc and scripts (PROTOCOL.md §2); "
                    "0 picks a free port, logged at start (default: off)")
         ->check(CLI::Range(0, 65535))
+        ->group("Exogenous events");
+    app.add_option("--exog-max-line", options.exog_limits.max_line_bytes,
+                   "Longest line accepted on the exogenous port, in bytes; longer: error and close")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str()
+        ->group("Exogenous events");
+    app.add_option("--exog-max-connections", options.exog_limits.max_connections,
+                   "Connections served at once on the exogenous port; more: error and close")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str()
+        ->group("Exogenous events");
+    app.add_option("--exog-rate", options.exog_limits.lines_per_second,
+                   "Lines per second one connection may send (bursts of as many); faster: error "
+                   "and close (0: no limit)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str()
         ->group("Exogenous events");
 
     const char* output = "Output";
@@ -255,7 +272,8 @@ int run(const Options& options, const char* argv0) {
     std::unique_ptr<cycle::ExogPortHandler> exog_handler;
     std::unique_ptr<em::ExogServer> exog_server;
     if (options.exog_port >= 0) {
-        em::ExogServerConfig config;
+        em::ExogServerConfig config = options.exog_limits;
+        config.line_burst = config.lines_per_second;
         config.port = static_cast<unsigned short>(options.exog_port);
         exog_handler = std::make_unique<cycle::ExogPortHandler>(queue, cycle, prolog::Runtime::prolog_dir());
         exog_server = std::make_unique<em::ExogServer>(config, *exog_handler);

@@ -3,7 +3,9 @@
 # error reply and its connection closes; the others and the daemon go on.
 source "$(dirname "$0")/lib/port.sh"
 
-start_daemon "$SOURCE_DIR/tests/e2e/exog/waiting_agent.pl"
+# A low line rate (--exog-rate) so that the flood below exceeds it however
+# loaded the machine is.
+start_daemon "$SOURCE_DIR/tests/e2e/exog/waiting_agent.pl" --exog-rate 2000
 
 # 70 connections held open (each nc waits on a FIFO that only this script
 # writes): 64 are served, the others are refused at once.
@@ -31,14 +33,14 @@ for _ in $(seq 1 50); do
 done
 expect_serving
 
-# One connection flooding far beyond 20 000 lines/s is cut off after its
+# One connection flooding far beyond 2 000 lines/s is cut off after its
 # burst; what it had sent before is answered.
-python3 -c 'import sys; sys.stdout.write("ping\n" * 1000000)' >"$WORK/flood"
+python3 -c 'import sys; sys.stdout.write("ping\n" * 200000)' >"$WORK/flood"
 send_file "$WORK/flood" >"$WORK/flood.replies" || true
 tail -n 1 "$WORK/flood.replies" | grep -Eq '^error line rate exceeded' \
     || fail "flood not cut off: $(tail -n 1 "$WORK/flood.replies")"
 ok=$(grep -c '^ok ping$' "$WORK/flood.replies" || true)
-[ "$ok" -ge 20000 ] && [ "$ok" -lt 1000000 ] || fail "$ok lines served before the cut"
+[ "$ok" -ge 2000 ] && [ "$ok" -lt 200000 ] || fail "$ok lines served before the cut"
 expect_serving
 
 stop_daemon_with_halt
