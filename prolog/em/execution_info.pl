@@ -67,15 +67,16 @@ defined_call(Goal) :-
 %       already); Generation is `legacy`.
 %     - 2024-25 main files define load_devices(Names) and
 %       load_device(Env, Host:Port, Options), whose body starts the process
-%       itself: Generation is `modern` and Command is ''. The daemon starts
-%       its own device for a standard name, or else runs the clause with
-%       launch_device/3.
+%       itself. A standard name the legacy layer knows gives its command
+%       (Generation `legacy`, address included); any other gives
+%       Generation `modern` and Command '': the daemon starts its own
+%       device of that name, or else runs the clause with launch_device/3.
 %
 %   A clause that raises is reported and skipped: a device that cannot be
 %   started must not keep the others from starting.
 requested_devices(Host, Port, Devices) :-
     (   modern_generation
-    ->  modern_devices(Devices)
+    ->  modern_devices(Host, Port, Devices)
     ;   legacy_devices(Host, Port, Devices)
     ).
 
@@ -99,7 +100,7 @@ modern_generation :-
     Address = _:_,
     !.
 
-modern_devices(Devices) :-
+modern_devices(Host, Port, Devices) :-
     (   current_predicate(user:load_devices/1),
         catch(user:load_devices(Names), Error, (print_message(error, Error), fail)),
         is_list(Names)
@@ -107,7 +108,16 @@ modern_devices(Devices) :-
     ;   findall(Name, ( clause(user:load_device(Name, _, _), _), atom(Name) ), Names0),
         list_to_set(Names0, Names)
     ),
-    findall(device(Name, modern, ''), member(Name, Names), Devices).
+    findall(Device, ( member(Name, Names), modern_device(Name, Host, Port, Device) ), Devices).
+
+%   A standard device name runs indigologd's own device, when the legacy
+%   layer (prolog/legacy/devices.pl) knows the name; else the C++ side
+%   decides (its own executable of that name, or the application's clause).
+modern_device(Name, Host, Port, device(Name, legacy, Command)) :-
+    current_predicate(legacy_devices:standard_device/4),
+    legacy_devices:standard_device(Name, Host, Port, Command),
+    !.
+modern_device(Name, _, _, device(Name, modern, '')).
 
 legacy_devices(Host, Port, Devices) :-
     (   current_predicate(user:load_device/3)
@@ -121,9 +131,16 @@ legacy_devices(Host, Port, Devices) :-
     ;   Devices = []
     ).
 
+%   The shell line for a main file's own command; the legacy layer, when
+%   loaded, takes off the terminal it opened (`xterm -e ...`) and puts
+%   indigologd's devices in place of the old Prolog device managers.
 command_text(Command0, Command) :-
-    (   atom(Command0) -> Command = Command0
-    ;   string(Command0) -> atom_string(Command, Command0)
-    ;   is_list(Command0) -> atomic_list_concat(Command0, ' ', Command)
+    (   atom(Command0) -> Command1 = Command0
+    ;   string(Command0) -> atom_string(Command1, Command0)
+    ;   is_list(Command0) -> atomic_list_concat(Command0, ' ', Command1)
     ;   type_error(device_command, Command0)
+    ),
+    (   current_predicate(legacy_devices:device_command/2)
+    ->  legacy_devices:device_command(Command1, Command)
+    ;   Command = Command1
     ).
