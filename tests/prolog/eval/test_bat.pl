@@ -93,6 +93,9 @@ test(debug_snapshot) :-
 test(projector_is_bat, [true(P == bat)]) :- current_projector(P).
 test(set_projector_bat) :- set_projector(bat), current_projector(bat).
 test(set_projector_missing, [error(_)]) :- set_projector(no_such_projector).
+test(switch_to_know_and_back, [true(P1-P2 == know-bat)]) :-
+    set_projector(know), current_projector(P1),
+    set_projector(bat), current_projector(P2).
 
 :- end_tests(tools).
 
