@@ -4,8 +4,12 @@
 // The real cycle and embedded Prolog; the internal device executes.
 //
 // A step is the time between two consecutive action executions: roll
-// forward, exogenous check, final, trans, routing and execution.
+// forward, exogenous check, final, trans, routing and execution. Wall time
+// (step_us_*) and, because machines here are shared and noisy, the cycle
+// thread's own CPU time (step_cpu_us_*), which other load does not inflate.
 #include <SWI-Prolog.h>
+
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -28,13 +32,20 @@ namespace {
 constexpr long kWindow = 200;  // steps measured after each mark
 const long kMarks[] = {100, 10000, 100000};
 const char* kNames[] = {"step_us_h100", "step_us_h10k", "step_us_h100k"};
+const char* kCpuNames[] = {"step_cpu_us_h100", "step_cpu_us_h10k", "step_cpu_us_h100k"};
 
 class TimingDevice : public em::ActionExecutor {
 public:
-    explicit TimingDevice(long total) : total_(total) { stamps_.reserve(total + 1); }
+    explicit TimingDevice(long total) : total_(total) {
+        stamps_.reserve(total + 1);
+        cpu_stamps_.reserve(total + 1);
+    }
     void stop_with(cycle::Cycle* cycle) { cycle_ = cycle; }
     em::ActionOutcome execute(const em::ActionOrder& order) override {
         stamps_.push_back(Clock::now());
+        timespec cpu{};
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu);
+        cpu_stamps_.push_back(cpu.tv_sec * 1e6 + cpu.tv_nsec / 1e3);
         if (static_cast<long>(stamps_.size()) >= total_ && cycle_) cycle_->request_stop();
         return device_.execute(order);
     }
@@ -42,9 +53,18 @@ public:
         std::vector<double> steps;
         for (long i = from; i < from + kWindow && i + 1 < static_cast<long>(stamps_.size()); ++i)
             steps.push_back(std::chrono::duration<double, std::micro>(stamps_[i + 1] - stamps_[i]).count());
-        if (steps.empty()) return -1;
-        std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
-        return steps[steps.size() / 2];
+        return median(steps);
+    }
+    double median_cpu_us(long from) const {
+        std::vector<double> steps;
+        for (long i = from; i < from + kWindow && i + 1 < static_cast<long>(cpu_stamps_.size()); ++i)
+            steps.push_back(cpu_stamps_[i + 1] - cpu_stamps_[i]);
+        return median(steps);
+    }
+    static double median(std::vector<double> values) {
+        if (values.empty()) return -1;
+        std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+        return values[values.size() / 2];
     }
 
 private:
@@ -52,6 +72,7 @@ private:
     cycle::Cycle* cycle_ = nullptr;
     em::InternalDevice device_;
     std::vector<Clock::time_point> stamps_;
+    std::vector<double> cpu_stamps_;
 };
 
 }  // namespace
@@ -78,6 +99,8 @@ int main(int argc, char** argv) {
         if (i == 0) first = median;
         std::printf("%s: %.2f us\n", kNames[i], median);
     }
+    for (int i = 0; i < 3; ++i)
+        std::printf("%s: %.2f us\n", kCpuNames[i], device.median_cpu_us(kMarks[i]));
     std::printf("step_ratio_h100k_h100: %.2f ratio\n", device.median_us(kMarks[2]) / first);
     std::printf("step_actions_per_s: %.0f actions/s\n", total / seconds);
     PL_cleanup(0);
