@@ -46,7 +46,8 @@ set_projector(Name) :-
     must_be(atom, Name),
     load_projector(Name),
     retractall(selected(_)),
-    assertz(selected(Name)).
+    assertz(selected(Name)),
+    forward_to(Name).
 
 load_projector(Name) :-
     current_module(Name),
@@ -63,64 +64,12 @@ load_projector(Name) :-
 current_projector(Name) :-
     selected(Name).
 
-%!  eval(+Cond, +H, ?Bool) is nondet.
-%   Cond has truth value Bool at history H.
-eval(C, H, B) :- selected(M), M:eval(C, H, B).
-
 %!  initializeDB is det.
 %   Reset the projector's database to the initial situation.
 initializeDB :-
     set_flag(projector_rolled, 0),
     selected(M),
     M:initializeDB.
-
-%!  finalizeDB is det.
-%   Release the projector's database.
-finalizeDB :- selected(M), M:finalizeDB.
-
-%!  handle_sensing(+A, +H, +S, -H1) is det.
-%   H1 is H (with A at its front) plus the outcome S of A.
-handle_sensing(A, H, S, H1) :- selected(M), M:handle_sensing(A, H, S, H1).
-
-%!  sensing(+A, -Outcomes) is semidet.
-%   A is a sensing action with possible Outcomes.
-sensing(A, Os) :- selected(M), M:sensing(A, Os).
-
-%!  sensed(+A, -S, +H) is semidet.
-%   A got outcome S, most recently, in H.
-sensed(A, S, H) :- selected(M), M:sensed(A, S, H).
-
-%!  domain(?V, +D) is nondet.
-%   V is an element of domain D.
-domain(V, D) :- selected(M), M:domain(V, D).
-
-%!  getdomain(+D, -L) is det.
-%   L lists the elements of domain D.
-getdomain(D, L) :- selected(M), M:getdomain(D, L).
-
-%!  calc_arg(+A, -A1, +H) is nondet.
-%   A1 is A with its fluent arguments replaced by their values at H.
-calc_arg(A, A1, H) :- selected(M), M:calc_arg(A, A1, H).
-
-%!  before(+H1, +H2) is semidet.
-%   History H1 precedes (is a suffix of) H2.
-before(H1, H2) :- selected(M), M:before(H1, H2).
-
-%!  assume(+F, +V, +H, -H1) is det.
-%   H1 is H where F is assumed to have value V.
-assume(F, V, H, H1) :- selected(M), M:assume(F, V, H, H1).
-
-%!  system_action(?A) is nondet.
-%   A is handled by the cycle, not by a device.
-system_action(A) :- selected(M), M:system_action(A).
-
-%!  must_roll(+H) is semidet.
-%   The database must be rolled forward before the next step.
-must_roll(H) :- selected(M), M:must_roll(H).
-
-%!  can_roll(+H) is semidet.
-%   Rolling forward is worth it when idle.
-can_roll(H) :- selected(M), M:can_roll(H).
 
 %!  roll_db(+H, -H1) is det.
 %
@@ -135,13 +84,60 @@ roll_db(H, H1) :-
     R is R0 + N0 - N1,
     set_flag(projector_rolled, R).
 
+                 /*******************************
+                 *     FORWARDED PREDICATES     *
+                 *******************************/
+
+% Each of these calls the predicate of the same name in the selected
+% projector module; the clauses are made when the projector is selected
+% (forward_to/1), so a call costs no lookup of the selection.
+
+%!  eval(+Cond, +H, ?Bool) is nondet.
+%   Cond has truth value Bool at history H.
+%!  finalizeDB is det.
+%   Release the projector's database.
+%!  handle_sensing(+A, +H, +S, -H1) is det.
+%   H1 is H (with A at its front) plus the outcome S of A.
+%!  sensing(+A, -Outcomes) is semidet.
+%   A is a sensing action with possible Outcomes.
+%!  sensed(+A, -S, +H) is semidet.
+%   A got outcome S, most recently, in H.
+%!  domain(?V, +D) is nondet.
+%   V is an element of domain D.
+%!  getdomain(+D, -L) is det.
+%   L lists the elements of domain D.
+%!  calc_arg(+A, -A1, +H) is nondet.
+%   A1 is A with its fluent arguments replaced by their values at H.
+%!  before(+H1, +H2) is semidet.
+%   History H1 precedes (is a suffix of) H2.
+%!  assume(+F, +V, +H, -H1) is det.
+%   H1 is H where F is assumed to have value V.
+%!  system_action(?A) is nondet.
+%   A is handled by the cycle, not by a device.
+%!  must_roll(+H) is semidet.
+%   The database must be rolled forward before the next step.
+%!  can_roll(+H) is semidet.
+%   Rolling forward is worth it when idle.
 %!  debug_snapshot(+H, -Pairs) is det.
 %   Pairs are the `Fluent-Value` pairs at H.
-debug_snapshot(H, Pairs) :- selected(M), M:debug_snapshot(H, Pairs).
-
 %!  set_roll_policy(+Policy) is det.
 %   Policy is `default`, `off` or `roll(L,M,N)`.
-set_roll_policy(P) :- selected(M), M:set_roll_policy(P).
+
+forwarded([ eval/3, finalizeDB/0, handle_sensing/4, sensing/2, sensed/3,
+            domain/2, getdomain/2, calc_arg/3, before/2, assume/4,
+            system_action/1, must_roll/1, can_roll/1, debug_snapshot/2,
+            set_roll_policy/1 ]).
+
+:- forwarded(PIs), dynamic(PIs).
+
+forward_to(Module) :-
+    forwarded(PIs),
+    forall(member(Name/Arity, PIs),
+           ( functor(Head, Name, Arity),
+             retractall(Head),
+             assertz((Head :- Module:Head)) )).
+
+:- forward_to(bat).
 
 %!  history_position(+H, -Position) is det.
 %
