@@ -867,7 +867,10 @@ store_effect(F-V) :-
     ground(F),
     \+ db_general,
     !,
-    retractall(db_val(F, _)),
+    (   retract(db_val(F, _))           % at most one value for a ground F
+    ->  true
+    ;   true
+    ),
     asserta(db_val(F, V)).
 store_effect(F-V) :-
     ( ground(F) -> true ; db_general -> true ; assertz(db_general) ),
