@@ -35,11 +35,21 @@ the daemon's command line.
 %   `vanilla`, `env_man`, `dev_managers`, `eval_bat`, `eval_know`,
 %   `systemvar`, `config` or `alpha_star`.
 legacy_component(Spec, Component) :-
+    \+ own_file(Spec),
     spec_parts(Spec, Parts),
     append(_, [Dir, Name], Parts),
     downcase_atom(Dir, LowerDir),
     system_file(LowerDir, Name, Component),
     !.
+
+%   The files of this layer stand for the system files: never replaced.
+own_file(Spec) :-
+    atom(Spec),
+    is_absolute_file_name(Spec),
+    module_property(legacy_loader, file(Here)),
+    file_directory_name(Here, Dir),
+    atom_concat(Dir, /, Prefix),
+    sub_atom(Spec, 0, _, _, Prefix).
 
 spec_parts(Spec, Parts) :-
     (   atom(Spec) -> Atom = Spec
