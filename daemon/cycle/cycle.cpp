@@ -255,9 +255,12 @@ void Cycle::execute_domain_action(term_t action, term_t history_with_action, ter
     prolog::put(sensing_args, action);
 
     em::ActionOrder order;
-    order.device = text_of(route + 1, false);
+    char* device = nullptr;
+    order.device = PL_get_atom_chars(route + 1, &device) ? device : text_of(route + 1, false);
     order.action = text_of(action);
-    order.code = text_of(route + 2);
+    // Most actions are their own code: print the term once (writeq is the
+    // dearest part of routing).
+    order.code = PL_compare(route + 2, action) == 0 ? order.action : text_of(route + 2);
     order.sensing = sensing_.call(sensing_args);
 
     em::ActionOutcome result = executor_.execute(order);
