@@ -37,7 +37,7 @@ std::optional<FrameEvent> FrameDecoder::next() {
                 return std::nullopt;
             }
         }
-        const FrameEnd end = find_frame_end(framing_, pending, limits_);
+        const FrameEnd end = find_frame_end(framing_, pending, limits_, &progress_);
         if (end.status == FrameEnd::Status::too_deep) {
             fail("frame nested deeper than " + std::to_string(limits_.max_depth));
             return std::nullopt;

@@ -43,6 +43,7 @@ private:
     Framing framing_;
     std::string buffer_;
     std::size_t start_ = 0;  // consumed prefix of buffer_, dropped lazily
+    TermScanProgress progress_;  // how far the pending frame has been scanned
     std::string failure_;
 };
 

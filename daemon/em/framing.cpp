@@ -1,6 +1,7 @@
 #include "em/framing.hpp"
 
 #include <cerrno>
+#include <algorithm>
 #include <cstdlib>
 #include <vector>
 
@@ -285,18 +286,23 @@ Framing detect_framing(std::string_view bytes, bool* garbage) {
     return Framing::unknown;
 }
 
-FrameEnd find_frame_end(Framing framing, std::string_view bytes, const FrameLimits& limits) {
+FrameEnd find_frame_end(Framing framing, std::string_view bytes, const FrameLimits& limits,
+                        TermScanProgress* progress) {
     FrameEnd end;
     if (framing == Framing::json_lines) {
-        const std::size_t nl = bytes.find('\n');
+        const std::size_t from = progress ? std::min(progress->offset, bytes.size()) : 0;
+        const std::size_t nl = bytes.find('\n', from);
         if (nl != std::string_view::npos) {
             end.status = FrameEnd::Status::complete;
             end.length = nl + 1;
+            if (progress) *progress = TermScanProgress{};
+        } else if (progress) {
+            progress->offset = bytes.size();
         }
         return end;
     }
     if (framing == Framing::unknown) return end;
-    const TermScan scan = find_term_end(bytes, limits.max_depth);
+    const TermScan scan = find_term_end(bytes, limits.max_depth, progress);
     switch (scan.status) {
         case TermScan::Status::complete:
             end.status = FrameEnd::Status::complete;

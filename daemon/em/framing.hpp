@@ -7,6 +7,8 @@
 #include <string>
 #include <string_view>
 
+#include "em/term_text.hpp"
+
 namespace indigologd::em {
 
 enum class Framing {
@@ -47,7 +49,9 @@ struct FrameEnd {
 };
 
 // Where the first frame of `bytes` ends (leading layout included in it).
-FrameEnd find_frame_end(Framing framing, std::string_view bytes, const FrameLimits& limits);
+// `progress` (optional) resumes the search over calls on a growing buffer.
+FrameEnd find_frame_end(Framing framing, std::string_view bytes, const FrameLimits& limits,
+                        TermScanProgress* progress = nullptr);
 
 struct Decoded {
     bool ok = false;

@@ -1,5 +1,6 @@
 #include "em/term_text.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 namespace indigologd::em {
@@ -28,13 +29,16 @@ char closer_of(char open) { return open == '(' ? ')' : open == '[' ? ']' : '}'; 
 // The end (one past) of the quoted item opening at s[i], or npos when the
 // bytes run out first. A quote at the very end of unfinished input might be
 // the first half of a doubled quote, so it only counts as closing when the
-// input is known to be complete.
-std::size_t quoted_end(std::string_view s, std::size_t i, bool input_complete) {
+// input is known to be complete. `inner`, when given, is where to go on
+// reading inside the item (0: from its start), and is set to that point
+// when the bytes run out.
+std::size_t quoted_end(std::string_view s, std::size_t i, bool input_complete, std::size_t* inner = nullptr) {
     const char q = s[i];
-    std::size_t j = i + 1;
+    std::size_t j = inner && *inner > i ? *inner : i + 1;
     while (j < s.size()) {
         const char c = s[j];
         if (c == '\\') {
+            if (j + 1 >= s.size()) break;
             j += 2;
             continue;
         }
@@ -46,10 +50,12 @@ std::size_t quoted_end(std::string_view s, std::size_t i, bool input_complete) {
                 }
                 return j + 1;
             }
-            return input_complete ? j + 1 : npos;
+            if (input_complete) return j + 1;
+            break;
         }
         ++j;
     }
+    if (inner) *inner = j;
     return npos;
 }
 
@@ -106,38 +112,60 @@ std::string_view trim(std::string_view text) {
     return text.substr(b, e - b);
 }
 
-TermScan find_term_end(std::string_view s, std::size_t max_depth) {
-    std::size_t depth = 0;
-    std::size_t i = 0;
+TermScan find_term_end(std::string_view s, std::size_t max_depth, TermScanProgress* progress) {
+    TermScanProgress local;
+    TermScanProgress& at = progress ? *progress : local;
+    std::size_t depth = at.depth;
+    std::size_t i = std::min(at.offset, s.size());
+    // Out of bytes: remember the scanner's state where the unfinished piece
+    // begins, so that the next call reads only what is new.
+    const auto incomplete = [&](std::size_t resume) {
+        at.offset = resume;
+        at.depth = depth;
+        at.inner = 0;
+        return TermScan{TermScan::Status::incomplete, 0};
+    };
+    const auto finished = [&](TermScan scan) {
+        at = TermScanProgress{};
+        return scan;
+    };
     while (i < s.size()) {
         const unsigned char c = s[i];
         if (c == '\'' || c == '"' || c == '`') {
-            const std::size_t end = quoted_end(s, i, false);
-            if (end == npos) return {TermScan::Status::incomplete, 0};
+            std::size_t inner = i == at.offset ? at.inner : 0;
+            const std::size_t end = quoted_end(s, i, false, &inner);
+            if (end == npos) {
+                TermScan scan = incomplete(i);
+                at.inner = inner;
+                return scan;
+            }
             i = end;
             continue;
         }
         if (starts_char_code(s, i)) {
             const std::size_t end = char_code_end(s, i);
-            if (end == npos) return {TermScan::Status::incomplete, 0};
+            if (end == npos) return incomplete(i);
             i = end;
             continue;
         }
+        if (c == '0' && i + 1 >= s.size() && (i == 0 || !is_alnum(s[i - 1])))
+            return incomplete(i);  // the next byte may make it a 0'c code
         if (is_open(c)) {
-            if (++depth > max_depth) return {TermScan::Status::too_deep, 0};
+            if (++depth > max_depth) return finished({TermScan::Status::too_deep, 0});
         } else if (is_close(c)) {
             if (depth > 0) --depth;
         } else if (c == '.' && (i == 0 || !is_symbol_char(s[i - 1]))) {
-            if (i + 1 >= s.size()) return {TermScan::Status::incomplete, 0};
-            if (is_layout(s[i + 1])) return {TermScan::Status::complete, i + 2};
+            if (i + 1 >= s.size()) return incomplete(i);
+            if (is_layout(s[i + 1])) return finished({TermScan::Status::complete, i + 2});
         } else if (is_symbol_char(c)) {
             // A run of symbol characters is one atom (`=..`): its dots never end a term.
+            const std::size_t run = i;
             while (i + 1 < s.size() && is_symbol_char(s[i + 1])) ++i;
-            if (i + 1 >= s.size()) return {TermScan::Status::incomplete, 0};
+            if (i + 1 >= s.size()) return incomplete(run);
         }
         ++i;
     }
-    return {TermScan::Status::incomplete, 0};
+    return incomplete(s.size());
 }
 
 std::string check_term_syntax(std::string_view text, std::size_t max_depth) {

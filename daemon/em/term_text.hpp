@@ -28,7 +28,17 @@ struct TermScan {
 // character, outside quotes, not part of a symbol atom or a 0'c code.
 // Comments are not recognized: frames carry none, and a stray `%` must not
 // swallow the frames that follow it.
-TermScan find_term_end(std::string_view bytes, std::size_t max_depth);
+//
+// `progress`, when given, carries the scan over calls on a growing buffer
+// (the same first byte, more bytes at the end): each call then reads only
+// the new bytes, so a frame arriving a few bytes at a time costs linear
+// time, not quadratic. It is reset when a term is found.
+struct TermScanProgress {
+    std::size_t offset = 0;  // where to go on reading
+    std::size_t depth = 0;   // bracket depth there
+    std::size_t inner = 0;   // inside a quoted item starting at offset: where to go on
+};
+TermScan find_term_end(std::string_view bytes, std::size_t max_depth, TermScanProgress* progress = nullptr);
 
 // Empty when `text` (a term without its full stop) has balanced brackets,
 // closed quotes, known characters and no two operands side by side

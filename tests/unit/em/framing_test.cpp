@@ -2,6 +2,7 @@
 // across reads, mixed with garbage; and encoded back.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -290,4 +291,32 @@ TEST(TermText, SplitAndFunctor) {
     EXPECT_EQ(quote_atom("elevator"), "elevator");
     EXPECT_EQ(quote_atom("my dev"), "'my dev'");
     EXPECT_EQ(quote_atom("it's"), "'it\\'s'");
+}
+
+TEST(Framing, LongFramesInSmallPiecesCostLinearTime) {
+    // 60 KB arriving 3 bytes at a time: a decoder that rescanned the whole
+    // pending frame on every read would do about 600 million steps here.
+    const std::string big = "[unknown,[exog_action,f('" + std::string(30000, 'a') + "', \"" +
+                            std::string(30000, 'b') + "\")]].\n";
+    FrameLimits limits;
+    FrameDecoder d(limits);
+    std::vector<FrameEvent> events;
+    const auto start = std::chrono::steady_clock::now();
+    for (std::size_t at = 0; at < big.size(); at += 3) {
+        d.feed(std::string_view(big).substr(at, 3));
+        while (auto e = d.next()) events.push_back(*e);
+    }
+    const auto ms =
+        std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - start).count();
+    ASSERT_EQ(events.size(), 1u);
+    EXPECT_EQ(events[0].kind, FrameEvent::Kind::message) << events[0].error;
+    EXPECT_LT(ms, 500);
+    const std::string json = "{\"type\":\"exog\",\"code\":\"'" + std::string(60000, 'c') + "'\"}\n";
+    FrameDecoder j;
+    std::size_t frames = 0;
+    for (std::size_t at = 0; at < json.size(); at += 3) {
+        j.feed(std::string_view(json).substr(at, 3));
+        while (j.next()) ++frames;
+    }
+    EXPECT_EQ(frames, 1u);
 }
