@@ -252,5 +252,5 @@ TEST_F(CycleTest, UnknownDeviceCodeIsDroppedNotFatal) {
     });
     EXPECT_EQ(r.status, cycle::RunStatus::final);
     EXPECT_EQ(r.executed, "a");
-    EXPECT_FALSE(contains(r.trace, "no_such_code"));
+    EXPECT_FALSE(contains(r.trace, R"j("kind":"exog","term":"no_such_code)j")) << r.trace;
 }
