@@ -19,6 +19,8 @@ The system exogenous actions of both generations (`halt`, `abort`,
 application that loads a legacy interpreter, as they were.
 */
 
+:- use_module(library(lists)).
+
 :- dynamic requested/1.
 
 %!  indigolog is det.
@@ -78,6 +80,29 @@ indigologd:program_hook(C, mainControl(C)) :-
     current_predicate(user:proc/2),
     user:proc(mainControl(C), _),
     !.
+indigologd:program_hook('', _) :-
+    \+ user_proc(main),
+    controllers(Controllers),
+    Controllers \== [],
+    print_message(error, format("legacy: no proc(main, _); choose a controller \c
+                                 with --controller, one of ~q", [Controllers])),
+    fail.
+
+user_proc(Name) :-
+    current_predicate(user:proc/2),
+    user:proc(Name, _),
+    !.
+
+%   The controllers a main/0 of either generation would offer.
+controllers(Controllers) :-
+    (   current_predicate(user:proc/2)
+    ->  findall(C, ( user:proc(P, _), controller_name(P, C) ), Cs),
+        list_to_set(Cs, Controllers)
+    ;   Controllers = []
+    ).
+
+controller_name(control(C), C).
+controller_name(mainControl(C), C).
 
 :- multifile transfinal:system_interrupt/1.
 

@@ -8,12 +8,15 @@ source "$(dirname "$0")/../lib/common.sh"
 
 main=tests/legacy/gen2024/examples/elevator_sim/main.pl
 simulator="$BUILD_DIR/indigolog-simulator"
+# The daemon's stdin: open, never written to, never at end of file.
+mkfifo "$E2E_TMP/stdin"
+exec 3<>"$E2E_TMP/stdin"
 
-run() {  # NAME CONTROL SCRIPT: runs with stdin an open pipe that never speaks
+run() {  # NAME CONTROL SCRIPT
   local name=$1 control=$2 script=$3
-  sleep 60 | timeout 30 "$INDIGOLOGD" "$main" --controller "$control" \
+  timeout 30 "$INDIGOLOGD" "$main" --controller "$control" \
     --device "simulator=$simulator script=$script" --trace "$E2E_TMP/$name.jsonl" \
-    >"$E2E_TMP/$name.out" 2>"$E2E_TMP/$name.log" \
+    <&3 >"$E2E_TMP/$name.out" 2>"$E2E_TMP/$name.log" \
     || fail "$name: exit $? (log: $(cat "$E2E_TMP/$name.log"))"
 }
 
@@ -47,8 +50,8 @@ grep -q '"kind":"end","term":"\[\]","status":"final"' "$E2E_TMP/smart.jsonl" || 
 script="$E2E_TMP/debug.txt"
 printf '@10 debug_indi\n' >"$script"
 trace="$E2E_TMP/debug.jsonl"
-sleep 60 | "$INDIGOLOGD" "$main" --controller smart --device "simulator=$simulator script=$script" \
-  --trace "$trace" >"$E2E_TMP/debug.out" 2>"$E2E_TMP/debug.log" &
+"$INDIGOLOGD" "$main" --controller smart --device "simulator=$simulator script=$script" \
+  --trace "$trace" <&3 >"$E2E_TMP/debug.out" 2>"$E2E_TMP/debug.log" &
 daemon=$!
 for _ in $(seq 100); do
   grep -q '"kind":"debug"' "$trace" 2>/dev/null && break

@@ -7,8 +7,10 @@
 source "$(dirname "$0")/../lib/common.sh"
 
 trace="$E2E_TMP/trace.jsonl"
-sleep 30 | timeout 30 "$INDIGOLOGD" tests/legacy/gen2002/Examples/ElevatorVanilla/elevator.pl \
-  --trace "$trace" >"$E2E_TMP/out" 2>"$E2E_TMP/log" || fail "exit $? (log: $(cat "$E2E_TMP/log"))"
+mkfifo "$E2E_TMP/stdin"
+exec 3<>"$E2E_TMP/stdin"  # stdin open and silent: nothing may wait on it
+timeout 30 "$INDIGOLOGD" tests/legacy/gen2002/Examples/ElevatorVanilla/elevator.pl \
+  --trace "$trace" <&3 >"$E2E_TMP/out" 2>"$E2E_TMP/log" || fail "exit $? (log: $(cat "$E2E_TMP/log"))"
 expect_eq "actions" \
   "look(4) down open off(2) close down open off(1) close up up up open off(4) close up open off(5) close down down down down open" \
   "$(trace_terms action "$trace")"
