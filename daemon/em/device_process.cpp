@@ -21,6 +21,12 @@ std::unique_ptr<DeviceProcess> DeviceProcess::spawn(const std::string& command_l
     posix_spawnattr_init(&attr);
     if (!inherit_stdin) posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
     posix_spawn_file_actions_adddup2(&actions, 2, 1);
+#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 34))
+    // Nothing else of ours reaches the device: not the other devices'
+    // connections (a dead device must show end of file), not the listening
+    // ports, not the trace file.
+    posix_spawn_file_actions_addclosefrom_np(&actions, 3);
+#endif
     // Own process group (pgid = pid), default dispositions and an empty mask:
     // the daemon's signal setup (SWI-Prolog's, ignored SIGPIPE) is not the
     // device's business.
