@@ -183,8 +183,9 @@ projector_available(Name) :-
 
 :- multifile user:prolog_load_file/2.
 
-% consult/1, ensure_loaded/1, [F], load_files/2 of a system file.
-user:prolog_load_file(_:Spec, _Options) :-
+% consult/1, ensure_loaded/1, [F], load_files/2 of a system file, by the
+% application's files (module user; libraries load into their own).
+user:prolog_load_file(user:Spec, _Options) :-
     legacy_component(Spec, Component),
     load_component(Component).
 

@@ -2,10 +2,15 @@
     2024-25 interpreters/indigolog.pl), loaded into module user: the
     transition system and the main cycle are indigologd's own; the
     application gets the system exogenous actions, which its own
-    exog_action/1 clauses (in its files) extend.
+    exog_action/1 clauses extend. The domain's predicates may be defined
+    in more than one of the application's files (main file and domain
+    file), as the legacy interpreter allowed.
 */
 :- legacy_loader:note_component(indigolog).
 
-:- multifile exog_action/1.
+:- multifile
+    prim_action/1, exog_action/1, prim_fluent/1, fun_fluent/1, rel_fluent/1,
+    poss/2, initially/2, causes_val/4, causes_true/3, causes_false/3,
+    causes/4, settles/5, rejects/5, senses/1, senses/2, senses/5, proc/2.
 :- discontiguous exog_action/1.
 exog_action(A) :- legacy_entry:system_exog_action(A).

@@ -5,7 +5,10 @@
 :- legacy_loader:note_component(indigolog).
 :- legacy_loader:note_component(vanilla).
 
-:- multifile exog_action/1.
+:- multifile
+    prim_action/1, exog_action/1, prim_fluent/1, fun_fluent/1, rel_fluent/1,
+    poss/2, initially/2, causes_val/4, causes_true/3, causes_false/3,
+    causes/4, settles/5, rejects/5, senses/1, senses/2, senses/5, proc/2.
 exog_action(A) :- legacy_entry:system_exog_action(A).
 
 load_device(vanilla, Command, [Host, Port]) :-

@@ -37,6 +37,8 @@ make_tree :-
 :- consult(domain).
 :- [helpers/extra].
 :- dynamic main_ran/0.
+prim_action(c).
+poss(c, true).
 main :- assertz(main_ran), read(_).
 :- initialization(main).
 :- set_option(debug_level, 0).
@@ -107,6 +109,11 @@ test(main_file_loads) :-
 test(no_warnings, [setup(load_tree(_))]) :-
     findall(M, warning_seen(M), Ms),
     assertion(Ms == []).
+
+test(domain_spread_over_main_and_domain_files, [setup(load_tree(_))]) :-
+    findall(A, user:prim_action(A), As),
+    msort(As, Sorted),
+    assertion(Sorted == [a, b, c]).
 
 test(main_not_run_at_load, [setup(load_tree(_))]) :-
     \+ user:main_ran.
