@@ -57,4 +57,14 @@ expect_eq "controller 3 actions" \
 expect_eq "controller 3 exogenous" "on(1) halt" "$(trace_terms exog "$trace")"
 grep -q '"kind":"system","term":"halt_exec"' "$trace" || fail "halt did not end the run"
 grep -q '"kind":"end","term":"\[\]","status":"final"' "$trace" || fail "controller 3 end: $(tail -1 "$trace")"
+# An older main file (Examples/ElevatorXterm) starts the old simulator
+# manager itself in an xterm: it runs as our simulator, no terminal.
+trace="$E2E_TMP/xterm.jsonl"
+"$INDIGOLOGD" tests/legacy/gen2002/Examples/ElevatorXterm/main_swi.pl --controller 1 --trace "$trace" \
+  </dev/null >"$E2E_TMP/out4" 2>"$E2E_TMP/log4" || fail "xterm main: exit $? (log: $(cat "$E2E_TMP/log4"))"
+grep -q "device simulator starting: $BUILD_DIR/indigolog-simulator host=127.0.0.1 port=[0-9]* debug=1\$" "$E2E_TMP/log4" \
+  || fail "the xterm command was not made ours: $(grep starting "$E2E_TMP/log4")"
+expect_eq "xterm main actions" \
+  "down open off(2) close up up up open off(5) close down down down down open" \
+  "$(trace_terms action "$trace")"
 pass "2002-2015 elevator tree"
