@@ -87,6 +87,15 @@ Decoded decode_parts(const std::string& type, const std::vector<std::string>& ar
     return refuse("unknown message `" + type + "`");
 }
 
+// Codes and outcomes are data about the world: a variable in one (often an
+// atom a legacy device wrote unquoted, `Open`) would be bound by whatever
+// reads it next.
+Decoded ground_only(Decoded d) {
+    if (has_variable(d.message.text) || has_variable(d.message.action))
+        return refuse("variable in a code or outcome (an unquoted capitalised atom?): " + d.message.text);
+    return d;
+}
+
 Decoded decode_legacy(std::string_view term) {
     const std::vector<std::string> outer = split_bracketed(term);
     if (outer.size() != 2) return refuse("expected [Sender, Message]");
@@ -186,7 +195,7 @@ Decoded decode_json(std::string_view line, const FrameLimits& limits) {
         const std::string why = check_term_syntax(m.text, limits.max_depth);
         if (!why.empty()) return refuse("bad term in JSON message: " + why);
     }
-    return accept(std::move(m));
+    return ground_only(accept(std::move(m)));
 }
 
 std::string sender_atom(const Message& m) { return quote_atom(m.device.empty() ? "unknown" : m.device); }
@@ -325,7 +334,7 @@ Decoded decode_frame(Framing framing, std::string_view frame, const FrameLimits&
     if (d.ok && (d.message.type == MessageType::execute || d.message.type == MessageType::exog ||
                  d.message.type == MessageType::sensing) && trim(d.message.text).empty())
         return refuse("empty code");
-    return d;
+    return d.ok ? ground_only(std::move(d)) : d;
 }
 
 std::string encode_message(Framing framing, const Message& message) {

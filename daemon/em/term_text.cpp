@@ -290,6 +290,28 @@ std::string check_term_syntax(std::string_view text, std::size_t max_depth) {
     return {};
 }
 
+bool has_variable(std::string_view text) {
+    std::size_t i = 0;
+    while (i < text.size()) {
+        const unsigned char c = text[i];
+        if (c == '\'' || c == '"' || c == '`') {
+            const std::size_t end = quoted_end(text, i, true);
+            if (end == npos) return false;
+            i = end;
+        } else if (starts_char_code(text, i)) {
+            const std::size_t end = char_code_end(text, i);
+            if (end == npos) return false;
+            i = end;
+        } else if (is_alnum(c)) {
+            if ((c >= 'A' && c <= 'Z') || c == '_') return true;
+            while (i < text.size() && is_alnum(text[i])) ++i;  // a name or a number (0xFF)
+        } else {
+            ++i;
+        }
+    }
+    return false;
+}
+
 std::vector<std::string> split_bracketed(std::string_view text) {
     text = trim(text);
     std::vector<std::string> items;

@@ -45,6 +45,10 @@ TermScan find_term_end(std::string_view bytes, std::size_t max_depth, TermScanPr
 // (`Hello World`); otherwise a one-line reason.
 std::string check_term_syntax(std::string_view text, std::size_t max_depth);
 
+// True when `text` has a variable outside quotes (`on(X)`, `_`): codes and
+// outcomes from the network must be ground data.
+bool has_variable(std::string_view text);
+
 // The trimmed texts of the comma-separated items directly inside the
 // brackets that open at text[0] and close at its end: `[a, f(b,c)]` gives
 // {"a", "f(b,c)"}. Empty when the text is not such a bracketed group (check

@@ -17,6 +17,15 @@
 
 namespace indigologd::devices {
 
+namespace {
+// Text no reader could take (`Hello World`), or with a variable (`Open`),
+// which the EM refuses, goes as a quoted atom.
+std::string as_term(const std::string& text) {
+    if (em::check_term_syntax(text, 64).empty() && !em::has_variable(text)) return text;
+    return em::quote_atom(text);
+}
+}  // namespace
+
 DeviceClient::DeviceClient(DeviceOptions options, std::string default_name)
     : options_(std::move(options)), name_(options_.name.empty() ? std::move(default_name) : options_.name) {}
 
@@ -80,7 +89,7 @@ bool DeviceClient::send(const em::Message& message) {
 bool DeviceClient::report_exog(const std::string& code) {
     em::Message m;
     m.type = em::MessageType::exog;
-    m.text = em::check_term_syntax(code, 64).empty() ? code : em::quote_atom(code);
+    m.text = as_term(code);
     return send(m);
 }
 
@@ -113,8 +122,7 @@ int DeviceClient::run() {
             reply.number = m.number;
             reply.action = m.text;
             reply.text = handler_ ? handler_(request) : "ok";
-            // An outcome no reader could take (`Hello World`) goes as a quoted atom.
-            if (!em::check_term_syntax(reply.text, 64).empty()) reply.text = em::quote_atom(reply.text);
+            reply.text = as_term(reply.text);
             if (!send(reply)) return 1;
             if (executed_hook_) executed_hook_(request, reply.text);
         }

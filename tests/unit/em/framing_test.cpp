@@ -85,7 +85,7 @@ TEST(Framing, EncodeDecodeRoundTripInEveryFraming) {
         ex.type = MessageType::execute;
         ex.number = 12;
         ex.sensing_action = true;
-        ex.text = "say('it''s done. ok', [1,2|_], 0'a, \"str\")";
+        ex.text = "say('it''s done. ok', [1,2|x], 0'a, \"str\", 0xFF, 'Up')";
         Message se;
         se.type = MessageType::sensing;
         se.number = 12;
@@ -160,13 +160,13 @@ TEST(Framing, NoFrameUntilTheTerminatorArrives) {
 TEST(Framing, NestedTermsAndSymbolAtoms) {
     const auto events = decode_all(
         "[unknown,[sensing,1,f([a,[b,(c;d)]],{e},g(h(i(j))))]].\n"
-        "[unknown,[exog_action,X=..[f,a]]].\n"
+        "[unknown,[exog_action,f=..[f,a]]].\n"
         "[unknown,[exog_action,- (1)]].\n");
     ASSERT_EQ(events.size(), 3u);
     EXPECT_EQ(events[0].kind, FrameEvent::Kind::message) << events[0].error;
     EXPECT_EQ(events[0].message.text, "f([a,[b,(c;d)]],{e},g(h(i(j))))");
     EXPECT_EQ(events[1].kind, FrameEvent::Kind::message) << events[1].error;
-    EXPECT_EQ(events[1].message.text, "X=..[f,a]");
+    EXPECT_EQ(events[1].message.text, "f=..[f,a]");
     EXPECT_EQ(events[2].kind, FrameEvent::Kind::message) << events[2].error;
 }
 
@@ -319,4 +319,21 @@ TEST(Framing, LongFramesInSmallPiecesCostLinearTime) {
         while (j.next()) ++frames;
     }
     EXPECT_EQ(frames, 1u);
+}
+
+TEST(Framing, VariablesInCodesAndOutcomesAreRefused) {
+    const auto events = decode_all(
+        "[unknown,[sensing,1,Open]].\n"
+        "[unknown,[exog_action,on(_)]].\n"
+        "[unknown,[exog_action,on('X', \"Y\", 0'Z, 0xAB)]].\n");
+    ASSERT_EQ(events.size(), 3u);
+    EXPECT_EQ(events[0].kind, FrameEvent::Kind::bad_frame);
+    EXPECT_NE(events[0].error.find("variable"), std::string::npos) << events[0].error;
+    EXPECT_EQ(events[1].kind, FrameEvent::Kind::bad_frame);
+    EXPECT_EQ(events[2].kind, FrameEvent::Kind::message) << events[2].error;
+    FrameDecoder json;
+    json.feed("{\"type\":\"exog\",\"code\":\"on(N)\"}\n");
+    auto e = json.next();
+    ASSERT_TRUE(e);
+    EXPECT_EQ(e->kind, FrameEvent::Kind::bad_frame);
 }
