@@ -34,7 +34,7 @@ const char* const kUsage =
 // exogenous event otherwise.
 class StdinReader {
 public:
-    StdinReader(DeviceClient& client, bool interactive) : client_(client), interactive_(interactive) {}
+    explicit StdinReader(DeviceClient& client) : client_(client) {}
 
     void start() {
         std::thread([this] { loop(); }).detach();
@@ -77,7 +77,6 @@ private:
     }
 
     DeviceClient& client_;
-    bool interactive_;
     std::mutex mutex_;
     std::condition_variable answered_;
     bool asking_ = false;
@@ -108,7 +107,7 @@ int main(int argc, char** argv) {
 
     DeviceClient client(options, "simulator");
     const bool interactive = ::isatty(0);
-    StdinReader stdin_reader(client, interactive);
+    StdinReader stdin_reader(client);
     long executed = 0;
 
     const bool quiet = options.flag("quiet");
