@@ -291,10 +291,17 @@ bool EnvironmentManager::start_device(const DeviceSpec& spec, const std::functio
             log::error("em") << "device " << spec.name << " is already started";
             return false;
         }
-        auto fresh = std::make_unique<Device>();
-        fresh->spec = spec;
-        device = fresh.get();
-        devices_[spec.name] = std::move(fresh);
+        // A device started again keeps its object: a caller still waiting
+        // on the earlier start must not be left with a dangling pointer.
+        std::unique_ptr<Device>& slot = devices_[spec.name];
+        if (!slot) slot = std::make_unique<Device>();
+        device = slot.get();
+        device->spec = spec;
+        device->status = Device::Status::starting;
+        device->process.reset();
+        device->connection.reset();
+        device->death.clear();
+        device->exit_noticed = false;
         awaiting_.push_back(spec.name);
         log::info("em") << "device " << spec.name << " starting: " << command;
         emit_locked({DeviceEvent::Kind::started, spec.name, command});

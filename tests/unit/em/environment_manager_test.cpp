@@ -393,3 +393,19 @@ TEST(DeviceSpec, CommandLines) {
     EXPECT_EQ(device_command_line(spec("a", "dev -p {port} -h {host}"), "h", 80), "dev -p 80 -h h");
     EXPECT_EQ(device_command_line(spec("a", "dev x", DeviceSpec::AddressArgs::none), "h", 80), "dev x");
 }
+
+TEST(EnvironmentManager, DeadDeviceCanBeStartedAgain) {
+    const std::string pidfile = temp_file("pid", "");
+    EnvironmentManager em(quick_config(), nullptr, nullptr);
+    ASSERT_TRUE(em.start_device(spec("phoenix", kSimulator + " default=1 pidfile=" + pidfile)));
+    pid_t pid = 0;
+    std::ifstream(pidfile) >> pid;
+    ASSERT_GT(pid, 0);
+    ::kill(pid, SIGKILL);
+    const auto start = Clock::now();
+    while (em.device_alive("phoenix") && elapsed_ms(start) < 3000) std::this_thread::sleep_for(10ms);
+    EXPECT_TRUE(em.execute(order("phoenix", "look(1)")).failed());
+    ASSERT_TRUE(em.start_device(spec("phoenix", kSimulator + " default=2")));
+    EXPECT_EQ(em.execute(order("phoenix", "look(1)")).outcome, "2");
+    std::remove(pidfile.c_str());
+}
