@@ -197,8 +197,10 @@ load_component(Component) :-
 :- multifile user:term_expansion/2.
 
 % include/1 of a system file, and the directives of a legacy main file
-% that would run or prompt at load time.
+% that would run or prompt at load time (in the application's files:
+% module user).
 user:term_expansion((:- Directive), Expanded) :-
+    prolog_load_context(module, user),
     legacy_directive(Directive, Expanded).
 
 legacy_directive(include(Spec), (:- legacy_loader:include_component(Component))) :-
