@@ -232,6 +232,7 @@ void EnvironmentManager::on_closed(const std::shared_ptr<DeviceConnection>& conn
 void EnvironmentManager::mark_dead_locked(Device& device, const std::string& reason) {
     device.status = Device::Status::dead;
     device.death = reason;
+    awaiting_.erase(std::remove(awaiting_.begin(), awaiting_.end(), device.spec.name), awaiting_.end());
     if (device.connection) {
         device.connection->close(reason);
         device.connection.reset();
@@ -255,14 +256,13 @@ void EnvironmentManager::watch_processes() {
     io_->process_timer.expires_after(std::chrono::milliseconds(100));
     io_->process_timer.async_wait([this](const boost::system::error_code& ec) {
         if (ec) return;
-            {
+        {
             std::lock_guard<std::mutex> lock(mutex_);
             for (auto& [name, device] : devices_) {
                 if (!device->process || device->exit_noticed || !device->process->poll_exited()) continue;
                 device->exit_noticed = true;
                 const std::string how = device->process->exit_description();
                 if (device->status == Device::Status::starting) {
-                    awaiting_.erase(std::remove(awaiting_.begin(), awaiting_.end(), name), awaiting_.end());
                     mark_dead_locked(*device, "process " + how + " before connecting");
                 } else {
                     log::info("em") << "device " << name << ": process " << how;
@@ -308,7 +308,6 @@ bool EnvironmentManager::start_device(const DeviceSpec& spec, const std::functio
     }
     if (spec.command.empty() && launch && !launch()) {
         std::lock_guard<std::mutex> lock(mutex_);
-        awaiting_.erase(std::remove(awaiting_.begin(), awaiting_.end(), spec.name), awaiting_.end());
         mark_dead_locked(*device, "could not be launched");
         return false;
     }
@@ -319,7 +318,6 @@ bool EnvironmentManager::start_device(const DeviceSpec& spec, const std::functio
             device->process = std::move(process);
         } catch (const std::exception& e) {
             std::lock_guard<std::mutex> lock(mutex_);
-            awaiting_.erase(std::remove(awaiting_.begin(), awaiting_.end(), spec.name), awaiting_.end());
             mark_dead_locked(*device, e.what());
             return false;
         }
@@ -329,7 +327,6 @@ bool EnvironmentManager::start_device(const DeviceSpec& spec, const std::functio
     changed_.wait_for(lock, config_.connect_timeout, [&] { return device->status != Device::Status::starting; });
     if (device->status == Device::Status::connected) return true;
     if (device->status == Device::Status::starting) {
-        awaiting_.erase(std::remove(awaiting_.begin(), awaiting_.end(), spec.name), awaiting_.end());
         mark_dead_locked(*device, "did not connect within " + std::to_string(config_.connect_timeout.count()) + " ms");
         DeviceProcess* process = device->process.get();
         lock.unlock();

@@ -1,10 +1,8 @@
 #include "em/frame_decoder.hpp"
 
-namespace indigologd::em {
+#include "em/term_text.hpp"
 
-namespace {
-bool is_layout(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
-}  // namespace
+namespace indigologd::em {
 
 FrameDecoder::FrameDecoder(FrameLimits limits, Framing framing) : limits_(limits), framing_(framing) {}
 
@@ -26,7 +24,7 @@ void FrameDecoder::fail(std::string why) {
 
 std::optional<FrameEvent> FrameDecoder::next() {
     while (!failed()) {
-        while (start_ < buffer_.size() && is_layout(buffer_[start_])) ++start_;
+        while (start_ < buffer_.size() && is_layout_char(buffer_[start_])) ++start_;
         const std::string_view pending(buffer_.data() + start_, buffer_.size() - start_);
         if (pending.empty()) return std::nullopt;
         if (framing_ == Framing::unknown) {

@@ -13,7 +13,6 @@ namespace indigologd::em {
 
 namespace {
 
-bool is_layout(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
 
 bool parse_number(std::string_view text, long* out) {
     const std::string s(trim(text));
@@ -285,7 +284,7 @@ const char* message_type_name(MessageType type) {
 Framing detect_framing(std::string_view bytes, bool* garbage) {
     if (garbage) *garbage = false;
     for (const char c : bytes) {
-        if (is_layout(c)) continue;
+        if (is_layout_char(c)) continue;
         if (c == '[') return Framing::legacy_term;
         if (c == '{') return Framing::json_lines;
         if ((c >= 'a' && c <= 'z') || c == '\'') return Framing::modern_term;

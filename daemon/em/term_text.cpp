@@ -105,6 +105,8 @@ std::string show_near(std::string_view text, std::size_t at) {
 
 }  // namespace
 
+bool is_layout_char(char c) { return is_layout(static_cast<unsigned char>(c)); }
+
 std::string_view trim(std::string_view text) {
     std::size_t b = 0, e = text.size();
     while (b < e && is_layout(text[b])) ++b;
@@ -174,6 +176,12 @@ std::string check_term_syntax(std::string_view text, std::size_t max_depth) {
     std::string stack;  // open brackets, innermost last
     std::size_t i = 0;
     const std::size_t n = text.size();
+    // An opening bracket; false when it nests too deeply.
+    auto open_group = [&](char bracket) {
+        stack.push_back(bracket);
+        prev = Prev::open;
+        return stack.size() <= max_depth;
+    };
     auto operand = [&](std::size_t at) -> std::string {
         if (prev == Prev::operand) return "two terms side by side (unquoted atom with a space?) " + show_near(text, at);
         prev = Prev::operand;
@@ -192,9 +200,7 @@ std::string check_term_syntax(std::string_view text, std::size_t max_depth) {
             if (!(err = operand(i)).empty()) return err;
             i = end;
             if (c == '\'' && i < n && text[i] == '(') {  // 'quoted'(args)
-                stack.push_back('(');
-                if (stack.size() > max_depth) return "term nested too deeply";
-                prev = Prev::open;
+                if (!open_group('(')) return "term nested too deeply";
                 ++i;
             }
             continue;
@@ -224,9 +230,7 @@ std::string check_term_syntax(std::string_view text, std::size_t max_depth) {
             const std::string_view word = text.substr(start, i - start);
             if (i < n && text[i] == '(' && is_lower_start(c)) {  // functional notation
                 if (!(err = operand(start)).empty()) return err;
-                stack.push_back('(');
-                if (stack.size() > max_depth) return "term nested too deeply";
-                prev = Prev::open;
+                if (!open_group('(')) return "term nested too deeply";
                 ++i;
                 continue;
             }
@@ -239,9 +243,7 @@ std::string check_term_syntax(std::string_view text, std::size_t max_depth) {
         }
         if (is_open(c)) {
             if (prev == Prev::operand) return "unexpected bracket after a term " + show_near(text, i);
-            stack.push_back(static_cast<char>(c));
-            if (stack.size() > max_depth) return "term nested too deeply";
-            prev = Prev::open;
+            if (!open_group(static_cast<char>(c))) return "term nested too deeply";
             ++i;
             continue;
         }
@@ -268,9 +270,7 @@ std::string check_term_syntax(std::string_view text, std::size_t max_depth) {
             else
                 ++i;
             if (i < n && text[i] == '(') {  // -(1), ;(a,b)
-                stack.push_back('(');
-                if (stack.size() > max_depth) return "term nested too deeply";
-                prev = Prev::open;
+                if (!open_group('(')) return "term nested too deeply";
                 ++i;
                 continue;
             }

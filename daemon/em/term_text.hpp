@@ -63,5 +63,7 @@ std::string leading_functor(std::string_view text);
 std::string quote_atom(std::string_view text);
 
 std::string_view trim(std::string_view text);
+// Prolog layout: space, tab, newline, carriage return, form feed, vertical tab.
+bool is_layout_char(char c);
 
 }  // namespace indigologd::em
