@@ -65,4 +65,39 @@ grep -q '"kind":"debug".*"history":"\[debug_indi' "$trace" || fail "snapshot wit
 grep -q '"fluents":\[.*"floor-5"' "$trace" || fail "snapshot without fluent values"
 expect_eq "debug actions" "down open off(2) close up up up open off(5) close" "$(trace_terms action "$trace")"
 grep -q '"kind":"end",.*"status":"halted"' "$trace" || fail "debug run end: $(tail -1 "$trace")"
+# break_indi while waiting pauses the agent (break_exec) until `resume`
+# on the exogenous port; `halt` there then ends it.
+script="$E2E_TMP/break.txt"
+printf '@10 break_indi\n' >"$script"
+trace="$E2E_TMP/break.jsonl"
+"$INDIGOLOGD" "$main" --controller smart --exog-port 0 --device "simulator=$simulator script=$script" \
+  --trace "$trace" <&3 >"$E2E_TMP/break.out" 2>"$E2E_TMP/break.log" &
+daemon=$!
+for _ in $(seq 100); do
+  grep -q 'paused by the program' "$E2E_TMP/break.log" 2>/dev/null && break
+  sleep 0.1
+done
+grep -q 'paused by the program' "$E2E_TMP/break.log" || fail "break_indi did not pause: $(cat "$E2E_TMP/break.log")"
+port=$(sed -n 's/.*exogenous port listening on [0-9.]*:\([0-9]*\).*/\1/p' "$E2E_TMP/break.log")
+exec 4<>"/dev/tcp/127.0.0.1/$port"
+echo resume >&4
+read -r reply <&4
+expect_eq "resume reply" "ok resume" "$reply"
+waiting_again() { sed -n '/"term":"break_exec"/,$p' "$trace" | grep -q '"kind":"system","term":"wait"'; }
+for _ in $(seq 100); do
+  waiting_again && break
+  sleep 0.1
+done
+waiting_again || fail "not waiting again after resume"
+echo halt >&4
+read -r reply <&4
+expect_eq "halt reply" "ok halt" "$reply"
+wait "$daemon" || fail "break run: exit $?"
+expect_eq "break exogenous" "break_indi halt" "$(trace_terms exog "$trace")"
+# (a first `wait` is traced when break_indi arrives after the agent began waiting)
+case "$(trace_terms system "$trace")" in
+  "break_exec wait halt_exec" | "wait break_exec wait halt_exec") ;;
+  *) fail "break system actions: $(trace_terms system "$trace")" ;;
+esac
+expect_eq "break actions" "down open off(2) close up up up open off(5) close" "$(trace_terms action "$trace")"
 pass "2024-25 elevator tree"
