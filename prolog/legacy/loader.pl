@@ -206,19 +206,17 @@ user:term_expansion((:- Directive), Expanded) :-
 legacy_directive(include(Spec), (:- legacy_loader:include_component(Component))) :-
     legacy_component(Spec, Component).
 legacy_directive(initialization(Goal), []) :-
-    entry_goal(Goal),
-    legacy_source.
+    entry_goal(Goal).
 legacy_directive(initialization(Goal, _When), []) :-
-    entry_goal(Goal),
-    legacy_source.
-legacy_directive(main, []) :-
-    legacy_source.
+    entry_goal(Goal).
+legacy_directive(main, []).
 
 :- public include_component/1.
 include_component(Component) :-
     load_component(Component).
 
-%   The goals that start an application by hand: the daemon runs it.
+%   The goals that start an application by hand: the daemon runs it, in
+%   whatever order the file loads the system and calls them.
 entry_goal(main).
 entry_goal(user:main).
 

@@ -28,6 +28,7 @@ make_tree :-
     write_file(Old, ":- throw(old_interpreter_loaded).\n"),
     directory_file_path(App, 'main_swi.pl', Main),
     write_file(Main, "
+:- initialization(main).
 :- include('../../lib/systemvar').
 :- ['../../Interpreters/indigolog'].
 :- consult('../../Interpreters/indigolog.pl').
