@@ -18,9 +18,10 @@ library) loaded once into `user`. Every other file loads as usual, relative
 to the file that names it.
 
 Once the legacy system is loaded, clauses of one predicate spread over a
-file are no warning (legacy loaders never complained), and
-`:- initialization(main)` does not run main/0: the controller comes from
-the daemon's command line.
+file are no warning (legacy loaders never complained). In the
+application's files `:- initialization(main)` and `:- main` do not run
+main/0, which would ask for a controller on stdin: the controller comes
+from the daemon's command line.
 */
 
 :- use_module(library(lists)).
