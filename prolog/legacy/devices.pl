@@ -2,7 +2,8 @@
           [ device_manager/4,         % +Env, +Type, -Command, +Address
             standard_device/4,        % +Env, +Host, +Port, -Command
             device_command/2,         % +Command0, -Command
-            device_bin_dir/1          % -Dir
+            device_bin_dir/1,         % -Dir
+            em_address/2              % -Host, -Port
           ]).
 /** <module> The standard devices of the legacy main files
 
@@ -97,6 +98,32 @@ shell_word(Word, Quoted) :-
 
 safe_code(C) :- code_type(C, alnum), !.
 safe_code(C) :- memberchk(C, `/._-=:,+@%`).
+
+%!  em_address(-Host, -Port) is semidet.
+%
+%   The address the application wants the environment manager at: its
+%   em_address(Host, Port) (2024-25), or server_host/1 and server_port/1
+%   (2002-2015; `localhost` when no host is given). Fails when the
+%   application names no port (server_port(_): any free port).
+em_address(Host, Port) :-
+    (   application_fact(em_address(Host0, Port0))
+    ->  true
+    ;   application_fact(server_port(Port0)),
+        (   application_fact(server_host(Host0))
+        ->  true
+        ;   Host0 = localhost
+        )
+    ),
+    integer(Port0),
+    Port0 > 0,
+    Port = Port0,
+    Host = Host0.
+
+application_fact(Goal) :-
+    functor(Goal, Name, Arity),
+    current_predicate(user:Name/Arity),
+    catch(user:Goal, _, fail),
+    !.
 
 %!  device_bin_dir(-Dir) is det.
 %

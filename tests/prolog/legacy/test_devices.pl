@@ -47,4 +47,19 @@ test(command_without_terminal_unchanged) :-
     legacy_devices:device_command([robot, 'host=h', 'port=3'], C),
     assertion(C == 'robot host=h port=3').
 
+test(em_address_any_port,
+     [ setup(assertz(user:server_port(_))), cleanup(abolish(user:server_port/1)), fail ]) :-
+    legacy_devices:em_address(_, _).
+
+test(em_address_server_port,
+     [ setup(( assertz(user:server_port(8020)), assertz(user:server_host('10.0.0.2')) )),
+       cleanup(( abolish(user:server_port/1), abolish(user:server_host/1) )) ]) :-
+    legacy_devices:em_address(H, P),
+    assertion(H-P == '10.0.0.2'-8020).
+
+test(em_address_2024, [ setup(assertz(user:em_address(localhost, 8000))),
+                        cleanup(abolish(user:em_address/2)) ]) :-
+    legacy_devices:em_address(H, P),
+    assertion(H-P == localhost-8000).
+
 :- end_tests(legacy_devices).
