@@ -100,4 +100,19 @@ case "$(trace_terms system "$trace")" in
   *) fail "break system actions: $(trace_terms system "$trace")" ;;
 esac
 expect_eq "break actions" "down open off(2) close up up up open off(5) close" "$(trace_terms action "$trace")"
+# Without --device, the standard name of load_devices([simulator]) runs our
+# simulator (the file's own clause would have opened an xterm).
+trace="$E2E_TMP/standard.jsonl"
+"$INDIGOLOGD" "$main" --controller smart --trace "$trace" <&3 >"$E2E_TMP/standard.out" 2>"$E2E_TMP/standard.log" &
+daemon=$!
+for _ in $(seq 100); do
+  grep -q '"kind":"system","term":"wait"' "$trace" 2>/dev/null && break
+  sleep 0.1
+done
+kill -TERM "$daemon"
+wait "$daemon" || fail "standard device run: exit $?"
+grep -q "device simulator starting: $BUILD_DIR/indigolog-simulator host=127.0.0.1 port=[0-9]*\$" "$E2E_TMP/standard.log" \
+  || fail "not our simulator: $(grep starting "$E2E_TMP/standard.log")"
+expect_eq "standard device actions" "down open off(2) close up up up open off(5) close" "$(trace_terms action "$trace")"
+grep -q '"kind":"action","term":"down","device":"simulator","n":1' "$trace" || fail "not executed by the simulator"
 pass "2024-25 elevator tree"
