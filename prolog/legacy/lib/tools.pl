@@ -17,7 +17,8 @@
             replace_element/4,        % +List, +Old, +New, -List1
             type_prolog/1,            % -Type
             main_dir/1,               % -Dir
-            root_indigolog/1          % -Dir
+            root_indigolog/1,         % -Dir
+            wait_exog_action/0
           ]).
 /** <module> The library legacy applications call
 
@@ -246,6 +247,19 @@ message_to_codes_(Error, Text) :-
                  /*******************************
                  *           SYSTEM             *
                  *******************************/
+
+%!  wait_exog_action is det.
+%
+%   The 2024-25 idle test `?(wait_exog_action)` (as in `interrupt(true,
+%   ?(wait_exog_action))`): blocks until an exogenous action arrives. In
+%   the daemon that arrival interrupts the step blocked here (as does a
+%   request to stop); the cycle puts the action in the history and
+%   computes the step again, which sees what the legacy interpreter saw
+%   once the test had succeeded. Never returns by itself.
+wait_exog_action :-
+    repeat,
+    sleep(3600),
+    fail.
 
 %!  type_prolog(-Type) is det.
 %

@@ -33,8 +33,9 @@ grep -q '"term":"sense_button(2)","device":"simulator","n":3,"outcome":"true"' "
 grep -q '"kind":"end",.*"status":"final"' "$E2E_TMP/dumb.jsonl" || fail "dumb end"
 if grep -qi 'warning' "$E2E_TMP/dumb.log"; then fail "warnings: $(grep -i warning "$E2E_TMP/dumb.log")"; fi
 
-# smart: interrupts; a call reported as button(6) (translate_exog/2) while
-# waiting, then the 2024-25 system exogenous action halt_indi ends the run.
+# smart: interrupts, idle in ?(wait_exog_action); a call reported as
+# button(6) (translate_exog/2) wakes it, then the 2024-25 system
+# exogenous action halt_indi ends the run.
 script="$E2E_TMP/smart.txt"
 printf '@10 button(6)\n@14 halt_indi\n' >"$script"
 run smart smart "$script"
@@ -83,22 +84,12 @@ exec 4<>"/dev/tcp/127.0.0.1/$port"
 echo resume >&4
 read -r reply <&4
 expect_eq "resume reply" "ok resume" "$reply"
-waiting_again() { sed -n '/"term":"break_exec"/,$p' "$trace" | grep -q '"kind":"system","term":"wait"'; }
-for _ in $(seq 100); do
-  waiting_again && break
-  sleep 0.1
-done
-waiting_again || fail "not waiting again after resume"
 echo halt >&4
 read -r reply <&4
 expect_eq "halt reply" "ok halt" "$reply"
 wait "$daemon" || fail "break run: exit $?"
 expect_eq "break exogenous" "break_indi halt" "$(trace_terms exog "$trace")"
-# (a first `wait` is traced when break_indi arrives after the agent began waiting)
-case "$(trace_terms system "$trace")" in
-  "break_exec wait halt_exec" | "wait break_exec wait halt_exec") ;;
-  *) fail "break system actions: $(trace_terms system "$trace")" ;;
-esac
+expect_eq "break system actions" "break_exec halt_exec" "$(trace_terms system "$trace")"
 expect_eq "break actions" "down open off(2) close up up up open off(5) close" "$(trace_terms action "$trace")"
 # Without --device, the standard name of load_devices([simulator]) runs our
 # simulator (the file's own clause would have opened an xterm).
@@ -106,9 +97,10 @@ trace="$E2E_TMP/standard.jsonl"
 "$INDIGOLOGD" "$main" --controller smart --trace "$trace" <&3 >"$E2E_TMP/standard.out" 2>"$E2E_TMP/standard.log" &
 daemon=$!
 for _ in $(seq 100); do
-  grep -q '"kind":"system","term":"wait"' "$trace" 2>/dev/null && break
+  grep -q '"kind":"action","term":"close","device":"simulator","n":10' "$trace" 2>/dev/null && break
   sleep 0.1
 done
+sleep 0.3
 kill -TERM "$daemon"
 wait "$daemon" || fail "standard device run: exit $?"
 grep -q "device simulator starting: $BUILD_DIR/indigolog-simulator host=127.0.0.1 port=[0-9]*\$" "$E2E_TMP/standard.log" \

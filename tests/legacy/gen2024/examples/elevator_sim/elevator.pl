@@ -5,7 +5,8 @@
     2 and 5 are lit. Controls (control(Name)):
       dumb     go down to floor 1 reading every button on the way
                (sense_button(N)), serve those lit on the way up, stop
-      smart    prioritized interrupts: serve the lowest call, else wait;
+      smart    prioritized interrupts: serve the lowest call, else wait
+               for an exogenous action (?(wait_exog_action));
                the 2024-25 system exogenous actions (debug_indi,
                halt_indi, ...) are served before them
 */
@@ -60,5 +61,5 @@ proc(control(dumb),
 proc(control(smart),
      prioritized_interrupts(
          [ interrupt(n, light(n), serve(n)),
-           interrupt(true, wait)
+           interrupt(true, ?(wait_exog_action))
          ])).
