@@ -18,7 +18,8 @@
             type_prolog/1,            % -Type
             main_dir/1,               % -Dir
             root_indigolog/1,         % -Dir
-            wait_exog_action/0
+            wait_exog_action/0,
+            sensing_action/2          % +A, -Outcomes
           ]).
 /** <module> The library legacy applications call
 
@@ -247,6 +248,15 @@ message_to_codes_(Error, Text) :-
                  /*******************************
                  *           SYSTEM             *
                  *******************************/
+
+%!  sensing_action(+A, -Outcomes) is semidet.
+%
+%   A is a sensing action of the domain (the 2024-25 projector's test,
+%   used by main files: `how_to_execute(A, simulator, sense(A)) :-
+%   sensing_action(A, _).`), with possible Outcomes.
+sensing_action(A, Outcomes) :-
+    nonvar(A),
+    projector:sensing(A, Outcomes).
 
 %!  wait_exog_action is det.
 %

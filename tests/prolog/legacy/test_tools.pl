@@ -75,6 +75,11 @@ test(sleep_builtin) :-
 test(type_prolog) :-
     user:type_prolog(T), T == swi.
 
+test(sensing_action, [ setup(( assertz(user:prim_action(look)), assertz(user:senses(look, lit)) )),
+                       cleanup(( retractall(user:prim_action(look)), retractall(user:senses(look, lit)) )) ]) :-
+    user:sensing_action(look, _),
+    \+ user:sensing_action(walk, _).
+
 :- end_tests(legacy_tools).
 
 %   Goal runs with user_error sent to the current output.

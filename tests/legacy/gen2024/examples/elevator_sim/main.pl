@@ -24,7 +24,7 @@ load_device(simulator, Host:Port, [pid(PID)]) :-
 
 % Sensing actions are sent as sense(A); the rest as they are.
 how_to_execute(Action, simulator, sense(Action)) :-
-    senses(Action, _), !.
+    sensing_action(Action, _), !.
 how_to_execute(Action, simulator, Action).
 
 % The simulator reports a call on floor N as button(N).
