@@ -127,6 +127,7 @@ config_name(evalbat,         eval_bat).
 config_name(eval_know,       eval_know).
 config_name(evalknow,        eval_know).
 config_name(env_man,         env_man).
+config_name(env_manager,     env_man).
 config_name(dev_managers,    dev_managers).
 config_name(utils,           systemvar).
 config_name(tools,           systemvar).

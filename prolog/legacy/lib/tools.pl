@@ -42,7 +42,7 @@ log.
 :- dynamic option_value/2.
 
 option_value(debug_level, 0).
-option_value(log_level, 0).
+option_value(log_level, 1).
 option_value(wait_step, 0).
 option_value(type_em, thread).
 
@@ -76,7 +76,13 @@ message_label(user(N), Label) :- !, format(atom(Label), "USER(~w)", [N]).
 message_label(program, 'PROGRAM') :- !.
 message_label(error, 'ERROR') :- !.
 message_label(warning, 'WARNING') :- !.
-message_label(Type, Label) :- upcase_atom(Type, Label).
+message_label(Type, Label) :-
+    (   compound(Type)
+    ->  compound_name_arguments(Type, Name, Args),
+        upcase_atom(Name, Upper),
+        format(atom(Label), "~w~q", [Upper, Args])
+    ;   upcase_atom(Type, Label)
+    ).
 
 text(Message, Text) :-
     (   is_list(Message), Message \== []
@@ -88,11 +94,12 @@ text(Message, Text) :-
 %!  logging(+Type, +Message) is det.
 %
 %   The 2024-25 logging call: Type is `info`, `warning`, `error`,
-%   `debug`, `system(N)`, ... Messages of the levels above the
-%   `log_level` option are not shown.
+%   `debug`, or carries a level and a subsystem (`info(5, app)`,
+%   `system(3, em)`, `debug(2)`). A message with a level above the
+%   `log_level` option (default 1) is not shown.
 logging(Type, Message) :-
     (   logging_shown(Type)
-    ->  report_message(Type, Message)
+    ->  print_logged(Type, Message)
     ;   true
     ).
 
@@ -104,8 +111,20 @@ logging(Type, Format, Args) :-
     logging(Type, Message).
 
 logging_shown(debug) :- !, option_value(log_level, L), number(L), L >= 5.
-logging_shown(system(N)) :- !, option_value(log_level, L), number(N), number(L), N =< L.
+logging_shown(Type) :-
+    compound(Type),
+    arg(1, Type, Level),
+    number(Level),
+    !,
+    option_value(log_level, L),
+    number(L),
+    Level =< L.
 logging_shown(_).
+
+print_logged(Type, Message) :-
+    message_label(Type, Label),
+    text(Message, Text),
+    format(user_error, "~w: ~w~n", [Label, Text]).
 
                  /*******************************
                  *           OPTIONS            *

@@ -60,6 +60,14 @@ test(logging) :-
                    with_error_to_current(user:logging(info, "floor ~w", [3]))),
     Out == "INFO: floor 3\n".
 
+test(logging_levels, [cleanup(user:set_option(log_level, 1))]) :-
+    with_output_to(string(Out),
+                   with_error_to_current(( user:logging(info(5, app), "hidden ~w", [x]),
+                                           user:logging(system(1, em), "shown"),
+                                           user:set_option(log_level, 5),
+                                           user:logging(info(5, app), "now ~w", [shown]) ))),
+    Out == "SYSTEM[1,em]: shown\nINFO[5,app]: now shown\n".
+
 test(replace_element) :-
     user:replace_element([a, b, a], a, c, L),
     L == [c, b, c].
