@@ -74,6 +74,7 @@ of the run; executed actions, last outcomes and the last action are kept.
     db_sensed/2,          % Action, Outcome: last outcome of a rolled sensing action
     db_last/1,            % the most recent action rolled past
     cached_pv/4,          % Fluent, Length, History, Values
+    instances_memo/3,     % Key, History, List: findall_known/3 results
     policy/1,             % explicit roll policy (set_roll_policy/1)
     defined/1,            % Name/Arity of a domain predicate that exists
     fluent_key/3,         % Name, Arity, sure|check: declared fluents
@@ -102,6 +103,7 @@ initializeDB :-
     retractall(db_sensed(_, _)),
     retractall(db_last(_)),
     retractall(cached_pv(_, _, _, _)),
+    retractall(instances_memo(_, _, _)),
     index_domain,
     index_fluents,
     retractall(initialized),
@@ -207,15 +209,36 @@ eval(C, H, B) :-
     ).
 
 % kholds(+C, +H): C is known at H; instantiates a non-ground C by the
-% instances that are possibly true, keeping those that are known.
+% instances that are possibly true, keeping those that are known. The
+% known check is made on the expanded instance, so the variables local to
+% a proc abbreviation keep the witness found (known(C(W)) for a witness W
+% of "some W, C(W)" is enough).
 kholds(C, H) :-
     ground(C),
     !,
     known(C, H).
 kholds(C, H) :-
     nnf(C, N),
-    distinct(C, ptrue(N, H)),
-    known(C, H).
+    distinct(C, candidate(N, H)),
+    known_nnf(N, H).
+
+known_nnf(N, H) :-
+    nnf_neg(N, NN),
+    \+ ptrue(NN, H).
+
+% candidate(+N, +H): binds the free variables of N (in NNF) to values
+% that may make it true: a superset of those that do. Fluents are chosen
+% independently for each atom, and a subformula that has become ground is
+% tried once, so the instances come without repeats for every state.
+candidate(N, H) :-
+    ground(N),
+    !,
+    ptrue(N, H),
+    !.
+candidate(and(A, B), H) :- !, candidate(A, H), candidate(B, H).
+candidate(or(A, B), H) :- !, ( candidate(A, H) ; candidate(B, H) ).
+candidate(some(V, D, C), H) :- !, instance_in(V, D, C, C1), candidate(C1, H).
+candidate(N, H) :- ptrue(N, H).
 
 known(C, H) :-
     nnf(neg(C), N),
@@ -324,14 +347,31 @@ ptrue(N, H) :-
 % ptrue(+N, +H, +S0, -S): S0 and S are the fluent values chosen so far
 % (F-V pairs): the state in which N is being made true, built as the
 % fluents are met, so each fluent has one value throughout.
-ptrue(true, _, S, S) :- !.
-ptrue(false, _, _, _) :- !, fail.
-ptrue(and(A, B), H, S0, S) :- !, ptrue(A, H, S0, S1), ptrue(B, H, S1, S).
-ptrue(or(A, B), H, S0, S) :- !, ( ptrue(A, H, S0, S) ; ptrue(B, H, S0, S) ).
-ptrue(some(V, D, C), H, S0, S) :- !, instance_in(V, D, C, C1), ptrue(C1, H, S0, S).
-ptrue(all(V, D, C), H, S0, S) :- !, ptrue_all(V, D, C, H, S0, S).
-ptrue(neg(A), H, S0, S) :- !, ptrue_negated(A, H, S0, S).
-ptrue(A, H, S0, S) :- ptrue_atom(A, H, S0, S).
+%
+% A ground N that holds without choosing any further value commits to
+% that solution: any other solution chooses more, and what follows can
+% only do better with fewer choices made. This keeps all/and over many
+% instances from retrying every combination of their alternatives.
+ptrue(N, H, S0, S) :-
+    ground(N),
+    !,
+    ptrue_(N, H, S0, S1),
+    (   S1 == S0
+    ->  !
+    ;   true
+    ),
+    S = S1.
+ptrue(N, H, S0, S) :-
+    ptrue_(N, H, S0, S).
+
+ptrue_(true, _, S, S) :- !.
+ptrue_(false, _, _, _) :- !, fail.
+ptrue_(and(A, B), H, S0, S) :- !, ptrue(A, H, S0, S1), ptrue(B, H, S1, S).
+ptrue_(or(A, B), H, S0, S) :- !, ( ptrue(A, H, S0, S) ; ptrue(B, H, S0, S) ).
+ptrue_(some(V, D, C), H, S0, S) :- !, instance_in(V, D, C, C1), ptrue(C1, H, S0, S).
+ptrue_(all(V, D, C), H, S0, S) :- !, ptrue_all(V, D, C, H, S0, S).
+ptrue_(neg(A), H, S0, S) :- !, ptrue_negated(A, H, S0, S).
+ptrue_(A, H, S0, S) :- ptrue_atom(A, H, S0, S).
 
 instance_in(V, D, C, C1) :-
     subv(V, X, C, C1),
@@ -410,13 +450,34 @@ rigid_holds(interrupts_running, H) :-
 rigid_holds(haveExecuted(A), H) :-
     executed(A, H).
 rigid_holds(findall_known(T, C, L), H) :-
-    (   atom(T)
-    ->  subv(T, X, C, C1)
-    ;   X = T,
-        C1 = C
-    ),
-    findall(X, kholds(C1, H), L0),
+    known_instances(T, C, H, L0),
     L = L0.
+
+% known_instances(+T, +C, +H, -L): memoized for the history and the
+% database at hand (a condition often asks for the same set twice: once
+% to find a witness, once to check it is known).
+known_instances(T, C, H, L) :-
+    variant_sha1(T-C, Key),
+    (   instances_memo(Key, H0, L0),
+        H0 == H
+    ->  L = L0
+    ;   (   atom(T)
+        ->  subv(T, X, C, C1)
+        ;   X = T,
+            C1 = C
+        ),
+        findall(X, kholds(C1, H), L),
+        remember_instances(Key, H, L)
+    ).
+
+% Without rolling, histories differ at every step: keep the memo small.
+remember_instances(Key, H, L) :-
+    (   predicate_property(instances_memo(_, _, _), number_of_clauses(N)),
+        N >= 256
+    ->  retractall(instances_memo(_, _, _))
+    ;   true
+    ),
+    assertz(instances_memo(Key, H, L)).
 
 last_action([A|_], A0) :- !, A == A0.
 last_action([], A) :- db_last(A0), A0 == A.
@@ -840,7 +901,8 @@ roll_db(H, H1) :-
     ->  split_history(N, H, H1, Old),
         reverse(Old, Chrono),
         maplist(progress, Chrono),
-        retractall(cached_pv(_, _, _, _))
+        retractall(cached_pv(_, _, _, _)),
+        retractall(instances_memo(_, _, _))
     ;   H1 = H
     ).
 

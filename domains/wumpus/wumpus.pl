@@ -1,0 +1,219 @@
+/*  The Wumpus world (manual §7.1): indigologd's own agent, in the legacy
+    syntax, for the possible-values projector (indigologd --projector know).
+
+    The dungeon is an N×N grid of squares loc(X,Y) (X the column, Y the
+    row, loc(1,1) the entrance, `up` is Y+1). N is the Size of the main
+    file's wumpus_config/5, else 8. Somewhere are pits, one Wumpus and
+    gold. The agent starts at loc(1,1) facing right and knows nothing else;
+    at each new square it senses the stench (smell: the Wumpus is here or
+    next door), the breeze (senseBreeze: a pit next door) and the glitter
+    (senseGold: gold here); outcomes are 1 or 0. Its arrow (shootFwd) flies
+    to the wall in the direction it faces; a dying Wumpus screams (the
+    exogenous action `scream`).
+
+    Fluents (possible values): locAgent, dirAgent (right, down, left, up),
+    inDungeon, hasArrow, hasGold, aliveWumpus (true/false), locWumpus (any
+    square but the entrance), isPit(L), isGold(L) (true/false),
+    visited(L) (sensed there already).
+
+    Controller 1 (the default), prioritized interrupts, highest first:
+      1. the Wumpus is known to lie in one direction, alive, and the arrow
+         is there: face it and shoot;
+      2. gold is known here: pick it up;
+      3. this square has not been sensed: smell, senseBreeze, senseGold;
+      4. no gold yet: walk to the nearest safe unvisited square;
+      5. no gold yet and the Wumpus is known to lie in line with some safe
+         square: walk there (then 1 shoots);
+      6. walk back to loc(1,1) and climb out.
+    It only ever steps onto squares it knows to be safe (no pit, no live
+    Wumpus): moveFwd is possible only then. Paths are planned by
+    breadth-first search (wumpus_path.pl) over the squares known safe,
+    again at every step; the agent does the first action of the plan.
+*/
+
+:- dynamic controller/1.
+:- discontiguous proc/2, causes/4, settles/5, rejects/5, poss/2.
+
+:- ensure_loaded(wumpus_path).
+
+                 /* The grid */
+
+gridSize(N) :-
+    current_predicate(wumpus_config/5),
+    wumpus_config(_, N, _, _, _),
+    integer(N),
+    !.
+gridSize(8).
+
+location(loc(X, Y)) :-
+    gridSize(N),
+    between(1, N, Y),
+    between(1, N, X).
+
+direction(D) :- member(D, [right, down, left, up]).
+
+clockwise(right, down).
+clockwise(down, left).
+clockwise(left, up).
+clockwise(up, right).
+
+step(right, 1, 0).
+step(down, 0, -1).
+step(left, -1, 0).
+step(up, 0, 1).
+
+% ahead(+L, +D, -L1): L1 is the square next to L in direction D.
+ahead(loc(X, Y), D, loc(X1, Y1)) :-
+    step(D, DX, DY),
+    X1 is X + DX,
+    Y1 is Y + DY,
+    gridSize(N),
+    X1 >= 1, X1 =< N,
+    Y1 >= 1, Y1 =< N.
+
+adjacent(L, L1) :-
+    direction(D),
+    ahead(L, D, L1).
+
+% near(L, L1): L1 is L or next to it (where a stench is felt).
+near(L, L) :- location(L).
+near(L, L1) :- adjacent(L, L1).
+
+% inDir(+From, +To, ?D): To lies straight ahead of From facing D.
+inDir(loc(X, Y), loc(X1, Y), right) :- X1 > X.
+inDir(loc(X, Y), loc(X1, Y), left) :- X1 < X.
+inDir(loc(X, Y), loc(X, Y1), up) :- Y1 > Y.
+inDir(loc(X, Y), loc(X, Y1), down) :- Y1 < Y.
+
+                 /* Fluents */
+
+fun_fluent(locAgent).
+fun_fluent(dirAgent).
+fun_fluent(inDungeon).
+fun_fluent(hasArrow).
+fun_fluent(hasGold).
+fun_fluent(aliveWumpus).
+fun_fluent(locWumpus).
+fun_fluent(isPit(L)) :- location(L).
+fun_fluent(isGold(L)) :- location(L).
+fun_fluent(visited(L)) :- location(L).
+
+initially(locAgent, loc(1, 1)).
+initially(dirAgent, right).
+initially(inDungeon, false).
+initially(hasArrow, true).
+initially(hasGold, false).
+initially(aliveWumpus, true).
+initially(locWumpus, L) :- location(L), L \== loc(1, 1).
+initially(isPit(L), V) :-
+    location(L),
+    ( L == loc(1, 1) -> V = false ; member(V, [false, true]) ).
+initially(isGold(L), V) :- location(L), member(V, [false, true]).
+initially(visited(L), false) :- location(L).
+
+cache(_) :- fail.
+
+                 /* Actions */
+
+prim_action(enter).
+prim_action(moveFwd).
+prim_action(turn).
+prim_action(shootFwd).
+prim_action(pickGold).
+prim_action(climb).
+prim_action(smell).
+prim_action(senseBreeze).
+prim_action(senseGold).
+prim_action(A) :- exog_action(A).
+
+exog_action(scream).
+
+poss(enter, inDungeon = false).
+poss(moveFwd, and(inDungeon = true, safe_forward)).
+poss(turn, inDungeon = true).
+poss(shootFwd, and(inDungeon = true, hasArrow = true)).
+poss(pickGold, and(inDungeon = true, isGold(locAgent) = true)).
+poss(climb, and(inDungeon = true, locAgent = loc(1, 1))).
+poss(smell, inDungeon = true).
+poss(senseBreeze, inDungeon = true).
+poss(senseGold, inDungeon = true).
+poss(A, true) :- exog_action(A).
+
+causes(enter, inDungeon, true, true).
+causes(climb, inDungeon, false, true).
+causes(moveFwd, locAgent, L, ahead(locAgent, dirAgent, L)).
+causes(turn, dirAgent, D, clockwise(dirAgent, D)).
+causes(shootFwd, hasArrow, false, true).
+causes(scream, aliveWumpus, false, true).
+causes(pickGold, hasGold, true, true).
+causes(pickGold, isGold(L), false, locAgent = L).
+causes(senseGold, visited(L), true, locAgent = L).
+
+senses(smell).
+senses(senseBreeze).
+senses(senseGold).
+
+% Glitter: gold here or not.
+settles(senseGold, 1, isGold(L), true, locAgent = L).
+settles(senseGold, 0, isGold(L), false, locAgent = L).
+% No breeze: no pit next door. A breeze with every neighbour but one known
+% pit-free: a pit there.
+settles(senseBreeze, 0, isPit(L), false, adjacent(locAgent, L)).
+settles(senseBreeze, 1, isPit(L), true,
+        and(adjacent(locAgent, L),
+            all(l, location, or(neg(adjacent(locAgent, l)),
+                                or(l = L, isPit(l) = false))))).
+% No stench: the Wumpus is not here nor next door; a stench: it is.
+rejects(smell, 0, locWumpus, L, near(locAgent, L)).
+rejects(smell, 1, locWumpus, L, and(location(L), neg(near(locAgent, L)))).
+
+                 /* Knowledge the programs use */
+
+proc(safe(L), and(isPit(L) = false, or(aliveWumpus = false, neg(locWumpus = L)))).
+proc(safe_forward, some(l, location, and(ahead(locAgent, dirAgent, l), safe(l)))).
+proc(safe_squares(S), findall_known(l, and(location(l), safe(l)), S)).
+proc(wumpus_in_dir(D), and(aliveWumpus = true, inDir(locAgent, locWumpus, D))).
+
+% The first action of a plan to the nearest safe unvisited square, to a
+% safe square in line with the Wumpus, back to the entrance. Planned
+% again at every step: an interrupt of higher priority (shooting) may
+% have turned the agent meanwhile.
+proc(explore_next(A),
+     and(safe_squares(S),
+         and(findall_known(l, and(location(l), and(visited(l) = false, safe(l))), T),
+             apply(first_move, [plan_explore, locAgent, dirAgent, T, S, A])))).
+proc(hunt_next(A),
+     and(aliveWumpus = true,
+         and(safe_squares(S),
+             and(findall_known(l, and(location(l),
+                                      and(safe(l), some(d, direction, inDir(l, locWumpus, d)))),
+                               T),
+                 apply(first_move, [plan_explore, locAgent, dirAgent, T, S, A]))))).
+proc(home_next(A),
+     and(safe_squares(S),
+         apply(first_move, [plan_path, locAgent, dirAgent, [loc(1, 1)], S, A]))).
+
+                 /* Programs */
+
+proc(face(D), while(neg(dirAgent = D), turn)).
+proc(sense_here, [smell, senseBreeze, senseGold]).
+proc(explore, pi(a, [?(explore_next(a)), a])).
+proc(hunt, pi(a, [?(hunt_next(a)), a])).
+proc(go_home, while(neg(locAgent = loc(1, 1)), pi(a, [?(home_next(a)), a]))).
+
+proc(mainControl(1),
+     [ enter,
+       prioritized_interrupts(
+           [ interrupt(d, and(inDungeon = true,
+                              and(hasGold = false, and(hasArrow = true, wumpus_in_dir(d)))),
+                       [face(d), shootFwd]),
+             interrupt(and(inDungeon = true, isGold(locAgent) = true), pickGold),
+             interrupt(and(inDungeon = true, visited(locAgent) = false), sense_here),
+             interrupt(and(inDungeon = true, hasGold = false), explore),
+             interrupt(and(inDungeon = true, and(hasGold = false, hasArrow = true)), hunt),
+             interrupt(inDungeon = true, [go_home, climb])
+           ])
+     ]).
+
+proc(main, mainControl(N)) :- controller(N), !.
+proc(main, mainControl(1)).
