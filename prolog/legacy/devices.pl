@@ -3,7 +3,8 @@
             standard_device/4,        % +Env, +Host, +Port, -Command
             device_command/2,         % +Command0, -Command
             device_bin_dir/1,         % -Dir
-            em_address/2              % -Host, -Port
+            em_address/2,             % -Host, -Port
+            environment_device/3      % ?Env, -Command, +Address
           ]).
 /** <module> The standard devices of the legacy main files
 
@@ -98,6 +99,14 @@ shell_word(Word, Quoted) :-
 
 safe_code(C) :- code_type(C, alnum), !.
 safe_code(C) :- memberchk(C, `/._-=:,+@%`).
+
+%!  environment_device(?Env, -Command, +Address) is nondet.
+%
+%   load_environment(Env, Command, Address) of main files written before
+%   load_device/3 had its name (the manual's examples).
+environment_device(Env, Command, Address) :-
+    current_predicate(user:load_environment/3),
+    user:load_environment(Env, Command, Address).
 
 %!  em_address(-Host, -Port) is semidet.
 %

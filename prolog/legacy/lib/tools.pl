@@ -19,7 +19,8 @@
             main_dir/1,               % -Dir
             root_indigolog/1,         % -Dir
             wait_exog_action/0,
-            sensing_action/2          % +A, -Outcomes
+            sensing_action/2,         % +A, -Outcomes
+            reset_backquoted_string/0
           ]).
 /** <module> The library legacy applications call
 
@@ -289,6 +290,12 @@ wait_exog_action :-
     repeat,
     sleep(3600),
     fail.
+
+%!  reset_backquoted_string is det.
+%
+%   The old ECLiPSe compatibility directive of main files: back-quoted
+%   text is already a code list in SWI-Prolog; nothing to do.
+reset_backquoted_string.
 
 %!  type_prolog(-Type) is det.
 %

@@ -62,4 +62,16 @@ test(em_address_2024, [ setup(assertz(user:em_address(localhost, 8000))),
     legacy_devices:em_address(H, P),
     assertion(H-P == localhost-8000).
 
+test(load_environment_of_the_manual,
+     [ setup(( assertz((user:load_environment(Env, Command, Address) :-
+                            member((Env, Type), [(simulator, ecl)]),
+                            ( var(Address) -> Host = null, Port = null ; Address = [Host, Port] ),
+                            user:device_manager(Env, Type, Command, [Host, Port]))),
+               assertz((user:load_device(Env, Command, Address) :-
+                            legacy_devices:environment_device(Env, Command, Address))) )),
+       cleanup(( abolish(user:load_environment/3), abolish(user:load_device/3) )) ]) :-
+    execution_info:requested_devices('127.0.0.1', 4001, Devices),
+    assertion(Devices == [device(simulator, legacy,
+                                 '/opt/indigo/bin/indigolog-simulator host=127.0.0.1 port=4001')]).
+
 :- end_tests(legacy_devices).

@@ -1,7 +1,7 @@
-/*  The elevator of ../Elevator with an older main file: no
-    dev_managers, the simulator device manager started by its own command
-    in a terminal window (xterm), ECLiPSe-era options. Written for
-    indigologd's tests.
+/*  The elevator of ../Elevator with an older main file, as the manual
+    wrote them: no dev_managers, load_environment/3 (the older name of
+    load_device/3) starting the simulator device manager by its own
+    command in a terminal window (xterm). Written for indigologd's tests.
 */
 
 :- ['../../lib/systemvar'].
@@ -13,7 +13,7 @@
 server_port(_).
 server_host('127.0.0.1').
 
-load_device(simulator, Command, [Host, Port]) :-
+load_environment(simulator, Command, [Host, Port]) :-
     concat_atom(['xterm -e pl host=', Host, ' port=', Port,
                  ' debug=1 -b ../../Env/env_sim.pl -e start'], Command).
 
