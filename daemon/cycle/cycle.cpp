@@ -332,11 +332,13 @@ void Cycle::note_interrupt() {
     }
     // From the moment the event was read to the moment the step is left.
     double latency_us = std::chrono::duration<double, std::micro>(left - cause->received).count();
+    double queued_us = std::chrono::duration<double, std::micro>(cause->queued - cause->received).count();
     log::debug("cycle") << "step interrupted by " << cause->text << " after " << latency_us << " us";
     if (trace_.enabled())
         trace_.record("interrupt", {{"term", cause->text},
                                     {"source", cause->source},
-                                    {"latency_us", std::round(latency_us * 10) / 10}});
+                                    {"latency_us", std::round(latency_us * 10) / 10},
+                                    {"queued_after_us", std::round(queued_us * 10) / 10}});
 }
 
 void Cycle::wait_for_exogenous_event() {

@@ -3,6 +3,7 @@
 namespace indigologd::cycle {
 
 void ExogQueue::push(em::ExogEvent event) {
+    event.queued = std::chrono::steady_clock::now();
     std::lock_guard<std::mutex> lock(mutex_);
     events_.push_back(std::move(event));
     if (running_step_) running_step_->raise();

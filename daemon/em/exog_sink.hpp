@@ -17,6 +17,9 @@ struct ExogEvent {
     std::string source;  // "port", a device name, or "internal"
     std::chrono::system_clock::time_point arrived = std::chrono::system_clock::now();
     std::chrono::steady_clock::time_point received = std::chrono::steady_clock::now();
+    // Set by the sink when the event is queued (checked, translated): what
+    // happened before it is the reader's part of the interrupt latency.
+    std::chrono::steady_clock::time_point queued{};
 };
 
 class ExogSink {

@@ -32,6 +32,13 @@ bool Predicate::call(term_t args) const {
         PL_cut_query(qid);
         return false;
     }
+    // The step interrupt needs no copy: it is the commonest exception here
+    // and every microsecond of leaving the step counts.
+    if (is_step_interrupt(exception)) {
+        PL_cut_query(qid);
+        PL_clear_exception();
+        throw PrologError("step interrupted", PrologError::Kind::interrupted);
+    }
     // Copy the exception out before the query's frame goes, then clear it.
     record_t copy = PL_record(exception);
     PL_cut_query(qid);
@@ -40,7 +47,6 @@ bool Predicate::call(term_t args) const {
     term_t ex = PL_new_term_ref();
     PL_recorded(copy, ex);
     PL_erase(copy);
-    if (is_step_interrupt(ex)) throw PrologError("step interrupted", PrologError::Kind::interrupted);
     throw PrologError(exception_message(ex));
 }
 

@@ -25,7 +25,8 @@ sed -n 's/.*"kind":"interrupt".*"latency_us":\([0-9.]*\).*/\1/p' "$tmp/trace.jso
 n=$(wc -l < "$tmp/lat")
 in_history=$(grep -c '"kind":"exog","term":"tick"' "$tmp/trace.jsonl" || true)
 if [ "$n" -eq 0 ]; then echo "interrupt bench: no interrupts recorded" >&2; cat "$tmp/log" >&2; exit 1; fi
-pick() { sed -n "$(( ($1 * n + 99) / 100 ))p" "$tmp/lat"; }
+sed -n 's/.*"kind":"interrupt".*"queued_after_us":\([0-9.]*\).*/\1/p' "$tmp/trace.jsonl" | sort -n > "$tmp/queued"
+pick() { sed -n "$(( ($1 * n + 99) / 100 ))p" "${2:-$tmp/lat}"; }
 echo "interrupt_events_sent: $events events"
 echo "interrupt_events_accepted: $ok events"
 echo "interrupt_events_in_history: $in_history events"
@@ -33,3 +34,5 @@ echo "interrupt_count: $n interrupts"
 echo "interrupt_latency_us_p50: $(pick 50) us"
 echo "interrupt_latency_us_p99: $(pick 99) us"
 echo "interrupt_latency_us_max: $(tail -1 "$tmp/lat") us"
+# Of which: reading, checking and queueing the line on the port's thread.
+echo "interrupt_port_us_p50: $(pick 50 "$tmp/queued") us"
