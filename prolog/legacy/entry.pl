@@ -71,14 +71,20 @@ declared_by_domain(A) :-
 :- multifile indigologd:program_hook/2.
 
 % The program of a legacy application when the daemon's own choices give
-% none: with no controller, what indigolog/1 recorded; with controller C,
-% the manual's convention `mainControl(C)`.
+% none: with no controller, what indigolog/1 recorded, or `control` for a
+% vanilla file (run as ?- indigolog(control).); with controller C, the
+% manual's convention `mainControl(C)`.
 indigologd:program_hook('', E) :-
     requested_program(E).
 indigologd:program_hook(C, mainControl(C)) :-
     C \== '',
     current_predicate(user:proc/2),
     user:proc(mainControl(C), _),
+    !.
+indigologd:program_hook('', control) :-
+    legacy_loader:component_loaded(vanilla),
+    \+ user_proc(main),
+    user_proc(control),
     !.
 indigologd:program_hook('', _) :-
     \+ user_proc(main),

@@ -8,9 +8,12 @@
     environment manager at H:P, and answers each [_, [execute, N, T, A]]
     with [vanilla, [sensing, N, Sr]] where execute(A, Sr) (`ok` when Sr is
     left unbound; `failed` when execute/2 fails or raises). The exogenous
-    actions exog_occurs/1 gives are reported after every action, before its
-    outcome (so they enter the history before the next step, as in the
-    vanilla cycle), and every half second while no action is asked for.
+    actions exog_occurs(A) gives (one per call, for as long as it
+    succeeds) are reported after every action, before its outcome (so they
+    enter the history before the next step, as in the vanilla cycle), and
+    every half second while no action is asked for. ask_execute/2 and
+    ask_exog_occurs/1, which vanilla files delegate to, read standard
+    input as the vanilla interpreter did.
 */
 :- module(vanilla_device, []).
 :- use_module(library(socket)).
@@ -40,7 +43,43 @@ argument(Argv, Key, Value) :-
 load_application(File) :-
     daemon_prolog(Daemon),
     use_module(Daemon, []),
-    user:consult(File).
+    user:consult(File),
+    forall(member(PI, [ask_execute/2, ask_exog_occurs/1]),
+           offer(PI)).
+
+%   The vanilla interpreter's own execute/2 and exog_occurs/1, which files
+%   delegate to, unless the file defines them.
+offer(PI) :-
+    (   current_predicate(user:PI)
+    ->  true
+    ;   user:import(vanilla_device:PI)
+    ).
+
+%!  ask_execute(+A, -Sr) is det.
+%
+%   Prints A; for a sensing action reads its outcome, a term, from
+%   standard input (`failed` at its end). Non-sensing actions give 0.
+:- public ask_execute/2, ask_exog_occurs/1.
+ask_execute(A, Sr) :-
+    format("Executing action: ~q~n", [A]),
+    (   catch(user:senses(A, _), _, fail)
+    ->  format("~q: ", [A]),
+        flush_output,
+        read(Sr0),
+        (   Sr0 == end_of_file -> Sr = failed ; Sr = Sr0 )
+    ;   Sr = 0
+    ).
+
+%!  ask_exog_occurs(-A) is semidet.
+%
+%   A is an exogenous action typed on standard input; fails when none
+%   (`nil`, or no input).
+ask_exog_occurs(A) :-
+    wait_for_input([user_input], [_], 0),
+    read(A0),
+    A0 \== end_of_file,
+    A0 \== nil,
+    A = A0.
 
 :- dynamic here/1.
 :- prolog_load_context(directory, Dir), assertz(here(Dir)).
@@ -75,10 +114,18 @@ outcome(Action, Outcome) :-
     (   var(Sr) -> Outcome = ok ; Outcome = Sr ).
 outcome(_, failed).
 
+%   The vanilla cycle asked exog_occurs(A) before every step, adding A
+%   to the history for as long as it succeeded.
 report_exogenous(Stream) :-
-    (   catch(user:exog_occurs(Actions), Error, (print_message(error, Error), fail)),
-        is_list(Actions)
-    ->  forall(member(A, Actions), send(Stream, [vanilla, [exog_action, A]]))
+    report_exogenous(Stream, 1000).
+
+report_exogenous(Stream, Left) :-
+    (   Left > 0,
+        catch(user:exog_occurs(A), Error, (print_message(error, Error), fail)),
+        A \== nil
+    ->  send(Stream, [vanilla, [exog_action, A]]),
+        Left1 is Left - 1,
+        report_exogenous(Stream, Left1)
     ;   true
     ).
 

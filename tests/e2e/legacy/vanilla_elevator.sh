@@ -19,4 +19,11 @@ expect_eq "exogenous" "on(1)" "$(trace_terms exog "$trace")"
 grep -q '"kind":"exog","term":"on(1)","source":"vanilla"' "$trace" || fail "exog_occurs/1 not the source"
 grep -q '"kind":"end","term":"\[\]","status":"final","history_length":25' "$trace" || fail "end: $(grep '"end"' "$trace")"
 grep -q 'Executing action: look(4)' "$E2E_TMP/out" "$E2E_TMP/log" || fail "the file's own execute/2 did not run"
+# The plainest vanilla file delegates execute/2 to the interpreter's own
+# ask_execute/2, which prints each action.
+trace="$E2E_TMP/ask.jsonl"
+timeout 30 "$INDIGOLOGD" tests/legacy/gen2002/Examples/ElevatorVanillaAsk/elevator.pl \
+  --trace "$trace" <&3 >"$E2E_TMP/ask.out" 2>"$E2E_TMP/ask.log" || fail "ask: exit $? (log: $(cat "$E2E_TMP/ask.log"))"
+expect_eq "ask actions" "up off(3) up off(4) down down down open" "$(trace_terms action "$trace")"
+grep -q 'Executing action: off(4)' "$E2E_TMP/ask.out" "$E2E_TMP/ask.log" || fail "ask_execute/2 did not run"
 pass "vanilla elevator"

@@ -6,6 +6,8 @@
     The car starts at floor 3; the buttons of floors 2 and 5 are lit and
     so, the car finds out with look(4), is that of floor 4. Someone calls
     from floor 1 once the car has done five actions.
+
+    run: ?- indigolog(control).
 */
 
 :- ['../../Interpreters/indigolog-vanilla_swi'].
@@ -46,7 +48,7 @@ proc(go_floor(N), while(neg(floor = N), if(floor < N, up, down))).
 proc(serve(N), [go_floor(N), open, off(N), close]).
 proc(serve_lowest, pi(n, fl, [?(light(n) = on), serve(n)])).
 
-proc(main, [look(4),
+proc(control, [look(4),
             while(some(n, fl, light(n) = on), serve_lowest),
             go_floor(1), open]).
 
@@ -67,5 +69,5 @@ reading(look(N), on) :- lit_in_building(N), !.
 reading(look(_), off) :- !.
 reading(_, 0).
 
-exog_occurs([on(1)]) :- done(5), \+ called, !, assert(called).
-exog_occurs([]).
+exog_occurs(on(1)) :- done(5), \+ called, !, assert(called).
+exog_occurs(_) :- fail.
