@@ -155,7 +155,9 @@ prolog::StepInterrupt& step_interrupt() {
     return interrupt;
 }
 
-TEST(StepInterrupt, AbortsTheRunningStep) {
+// Runs `goal` as a step that another thread interrupts after 50 ms; true
+// when the goal was left by the step interrupt.
+bool interrupted_after_50ms(const char* goal) {
     auto& interrupt = step_interrupt();
     interrupt.begin_step();
     std::thread raiser([&] {
@@ -164,32 +166,22 @@ TEST(StepInterrupt, AbortsTheRunningStep) {
     });
     bool interrupted = false;
     try {
-        call_text("spin_forever");
+        call_text(goal);
     } catch (const prolog::PrologError& error) {
         interrupted = error.interrupted();
     }
     interrupt.end_step();
     raiser.join();
-    EXPECT_TRUE(interrupted);
+    return interrupted;
+}
+
+TEST(StepInterrupt, AbortsTheRunningStep) {
+    EXPECT_TRUE(interrupted_after_50ms("spin_forever"));
     EXPECT_TRUE(call_text("fixture_fact(1)"));
 }
 
 TEST(StepInterrupt, InterruptsBlockingSleep) {
-    auto& interrupt = step_interrupt();
-    interrupt.begin_step();
-    std::thread raiser([&] {
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));
-        interrupt.raise();
-    });
-    bool interrupted = false;
-    try {
-        call_text("sleep(30)");
-    } catch (const prolog::PrologError& error) {
-        interrupted = error.interrupted();
-    }
-    interrupt.end_step();
-    raiser.join();
-    EXPECT_TRUE(interrupted);
+    EXPECT_TRUE(interrupted_after_50ms("sleep(30)"));
 }
 
 TEST(StepInterrupt, NoStepNoSignal) {
