@@ -71,8 +71,8 @@ declared_by_domain(A) :-
 :- multifile indigologd:program_hook/2.
 
 % The program of a legacy application when the daemon's own choices give
-% none: with no controller, what indigolog/1 recorded, or `control` for a
-% vanilla file (run as ?- indigolog(control).); with controller C, the
+% none: with no controller, what indigolog/1 recorded, or `control` (files
+% run as ?- indigolog(control).); with controller C, the
 % manual's convention `mainControl(C)`.
 indigologd:program_hook('', E) :-
     requested_program(E).
@@ -82,7 +82,7 @@ indigologd:program_hook(C, mainControl(C)) :-
     user:proc(mainControl(C), _),
     !.
 indigologd:program_hook('', control) :-
-    legacy_loader:component_loaded(vanilla),
+    legacy_loader:component_loaded(indigolog),
     \+ user_proc(main),
     user_proc(control),
     !.
