@@ -267,6 +267,7 @@ int run(const Options& options, const char* argv0) {
         return kExitFault;
     }
     cycle::Cycle cycle(*environment, *trace, queue);
+    cycle.on_finished([&environment] { environment->shutdown(); });
     // The port's handler reads lines with Prolog on the port's own thread; both
     // go before the cycle's run returns, so that Prolog is never used after it.
     std::unique_ptr<cycle::ExogPortHandler> exog_handler;

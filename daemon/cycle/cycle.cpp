@@ -65,6 +65,13 @@ RunStatus Cycle::run(const CycleOptions& options) {
     }
     log::info("cycle") << "run ended: " << to_string(status) << " after "
                        << history_length_.load() << " actions";
+    if (on_finished_) {
+        try {
+            on_finished_();
+        } catch (const std::exception& error) {
+            log::warn("cycle") << "at the end of the run: " << error.what();
+        }
+    }
     trace_.end(text_of(program_), to_string(status), history_length_.load());
     try {
         finalize_db_.call(0);

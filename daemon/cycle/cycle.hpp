@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <deque>
+#include <functional>
 #include <mutex>
 #include <string>
 
@@ -33,6 +34,10 @@ public:
     // Runs the application's program to its end. Throws PrologError when
     // the program cannot be started (no main, bad --program).
     RunStatus run(const CycleOptions& options);
+
+    // Runs when the program has ended, before the trace's `end` record (the
+    // daemon stops its devices there, so that their last records come first).
+    void on_finished(std::function<void()> hook) { on_finished_ = std::move(hook); }
 
     // Any thread (e.g. on SIGTERM): end the run cleanly as soon as possible,
     // aborting the step being computed.
@@ -66,6 +71,7 @@ private:
     ExogQueue& queue_;
     prolog::StepInterrupt interrupt_;
     CycleOptions options_;
+    std::function<void()> on_finished_;
 
     term_t program_ = 0;  // live between steps, never copied: see iterate()
     term_t history_ = 0;
