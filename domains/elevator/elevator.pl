@@ -104,14 +104,22 @@ proc(least_motion,
                                ?(moves - m0 =< b) ]) ])).
 
 % Controller 3: interrupts, highest priority first.
-proc(mainControl(3),
-     prioritized_interrupts(
-         [ interrupt(alarm, ring),
-           interrupt(and(too_hot, neg(fan)), toggle),
-           interrupt(and(too_cold, fan), toggle),
-           interrupt(n, light(n) = on, serve_floor(n)),
-           interrupt(neg(floor = 1), down)
-         ])).
+proc(mainControl(3), prioritized_interrupts(Interrupts)) :-
+    elevator_interrupts(Interrupts).
+
+elevator_interrupts([ interrupt(alarm, ring),
+                      interrupt(and(too_hot, neg(fan)), toggle),
+                      interrupt(and(too_cold, fan), toggle),
+                      interrupt(n, light(n) = on, serve_floor(n)),
+                      interrupt(neg(floor = 1), down)
+                    ]).
+
+% Controller 6: controller 3 as a service. With nothing to do it waits for
+% an exogenous action (on(N), heat, cold, smoke, ... over the exogenous
+% port or from the building device) and runs until `halt`.
+proc(mainControl(6), prioritized_interrupts(Interrupts)) :-
+    elevator_interrupts(Reactive),
+    append(Reactive, [interrupt(true, wait)], Interrupts).
 
 % Controller 4: sense each call button, serve the lit ones, park.
 proc(mainControl(4),
