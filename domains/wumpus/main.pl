@@ -1,15 +1,17 @@
 /*  Main file of the Wumpus example (legacy generation): the agent of
     wumpus.pl against the Wumpus world device indigolog-wumpus.
 
-        build/indigologd domains/wumpus/main.pl --projector know
+        build/indigologd domains/wumpus/main.pl
 
+    (the file selects the possible-values projector itself, as a legacy
+    main file does by loading eval_know; --projector know says the same).
     The world is the one wumpus_config/5 states: RunId, Size, PPits (pit
     probability, percent), NoGolds, Scenario: `random` (a new world every
     run), seed(N) (the same world for the same N) or world(File) (a fixed
     world file, see devices/wumpus/wumpus_world.hpp). Another world
     without editing this file:
 
-        build/indigologd domains/wumpus/main.pl --projector know \
+        build/indigologd domains/wumpus/main.pl \
             --device 'wumpus=build/indigolog-wumpus seed=7'
 
     The device executable is $INDIGOLOG_WUMPUS, else build/indigolog-wumpus
@@ -20,6 +22,12 @@
 :- prolog_load_context(directory, Dir), retractall(wumpus_main_dir(_)), assertz(wumpus_main_dir(Dir)).
 
 :- consult(wumpus).
+
+% The possible-values projector (when run by indigologd).
+:- (   current_predicate(projector:set_projector/1)
+   ->  projector:set_projector(know)
+   ;   true
+   ).
 
 wumpus_config(indigolog(default), 8, 10, 1, random).
 

@@ -73,7 +73,7 @@ of the run; executed actions, last outcomes and the last action are kept.
     db_executed/1,        % an action rolled past
     db_sensed/2,          % Action, Outcome: last outcome of a rolled sensing action
     db_last/1,            % the most recent action rolled past
-    cached_pv/4,          % Fluent, Length, History, Values
+    cached_pv/2,          % Hash of Fluent-History, Values
     instances_memo/3,     % Key, History, List: findall_known/3 results
     policy/1,             % explicit roll policy (set_roll_policy/1)
     defined/1,            % Name/Arity of a domain predicate that exists
@@ -102,7 +102,7 @@ initializeDB :-
     retractall(db_executed(_)),
     retractall(db_sensed(_, _)),
     retractall(db_last(_)),
-    retractall(cached_pv(_, _, _, _)),
+    retractall(cached_pv(_, _)),
     retractall(instances_memo(_, _, _)),
     index_domain,
     index_fluents,
@@ -572,18 +572,45 @@ has_val(F, V, H) :-
     member(V, Vs).
 
 % pvalues(+F, -Vs, +H): Vs lists the possible values of ground fluent F
-% at H, without duplicates.
-pvalues(F, Vs, H) :-
-    \+ no_cache,
-    cached_fluent(F),
+% at H, without duplicates. Values at a non-empty history are memoized for
+% the fluents of cache/1, and for every fluent once the history is longer
+% than memo_length/1: regressing a long history otherwise evaluates the
+% same effect conditions again and again at every level below.
+pvalues(F, Vs, []) :-
     !,
-    length(H, N),
-    cached_pvalues(F, Vs, N, H).
+    db_values(F, Vs).
+pvalues(F, Vs, H) :-
+    memoized(F, H),
+    !,
+    variant_sha1(F-H, Key),
+    (   cached_pv(Key, Vs0)
+    ->  Vs = Vs0
+    ;   regress(H, F, Vs),
+        remember_values(Key, Vs)
+    ).
 pvalues(F, Vs, H) :-
     regress(H, F, Vs).
 
-regress([], F, Vs) :-
-    db_values(F, Vs).
+memoized(F, H) :-
+    (   \+ no_cache,
+        cached_fluent(F)
+    ->  true
+    ;   memo_length(N),
+        longer_than(H, N)
+    ).
+
+%!  memo_length(-N) is det.
+%   Histories longer than N have their fluent values memoized.
+memo_length(4).
+
+remember_values(Key, Vs) :-
+    (   predicate_property(cached_pv(_, _), number_of_clauses(N)),
+        N >= 200000
+    ->  retractall(cached_pv(_, _))
+    ;   true
+    ),
+    assertz(cached_pv(Key, Vs)).
+
 regress([A|H], F, Vs) :-
     after(A, F, H, Vs).
 
@@ -591,15 +618,6 @@ cached_fluent(F) :-
     defined(cache/1),
     user:cache(F),
     !.
-
-cached_pvalues(F, Vs, N, H) :-
-    cached_pv(F, N, H0, Vs0),
-    H0 == H,
-    !,
-    Vs = Vs0.
-cached_pvalues(F, Vs, N, H) :-
-    regress(H, F, Vs),
-    assertz(cached_pv(F, N, H, Vs)).
 
 % The current database: progressed values, else the initial ones (stored
 % on first use).
@@ -901,7 +919,7 @@ roll_db(H, H1) :-
     ->  split_history(N, H, H1, Old),
         reverse(Old, Chrono),
         maplist(progress, Chrono),
-        retractall(cached_pv(_, _, _, _)),
+        retractall(cached_pv(_, _)),
         retractall(instances_memo(_, _, _))
     ;   H1 = H
     ).

@@ -276,7 +276,16 @@ test(cached_same_values, [cleanup(retractall(user:cache(at)))]) :-
     H = [right, right],
     pvals(at, H, [3]),
     pvals(at, H, [3]),
-    know:cached_pv(at, 2, _, [3]).
+    variant_sha1(at-H, Key),
+    know:cached_pv(Key, [3]).
+test(long_history_without_rolling_is_linear, [true(Vs-Ds == [4]-[closed, open])]) :-
+    % every level's conditions ask for at and door one level below:
+    % without the memo this is exponential in the length
+    know:initializeDB,
+    length(H0, 150), maplist(=(right), H0),
+    length(H1, 150), maplist(=(flip), H1),
+    append(H0, H1, H),
+    call_with_time_limit(20, ( pvals(at, H, Vs), pvals(door, [spin|H], Ds0), msort(Ds0, Ds) )).
 
 :- end_tests(know_cache).
 
