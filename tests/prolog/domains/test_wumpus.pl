@@ -10,6 +10,15 @@
 
 count(X, L, N) :- aggregate_all(count, member(X, L), N).
 
+% random_world(+Seed, +Size, -World): pits with probability 0.15, the
+% Wumpus and one gold on squares that are neither the entrance nor pits.
+random_world(Seed, Size, world(Size, W, Pits, [G])) :-
+    set_random(seed(Seed)),
+    findall(loc(X, Y), ( between(1, Size, Y), between(1, Size, X), loc(X, Y) \== loc(1, 1) ), Squares),
+    partition([_]>>(random(R), R < 0.15), Squares, Pits, Free),
+    random_member(W, Free),
+    random_member(G, Free).
+
 % The world of the textbook (Russell & Norvig, fig. 7.2): gold at (2,3).
 textbook(world(4, loc(1, 3), [loc(3, 1), loc(3, 3), loc(4, 4)], [loc(2, 3)])).
 
@@ -47,5 +56,16 @@ test(eight_by_eight) :-
     play(world(8, loc(5, 5), [loc(3, 2), loc(6, 7), loc(2, 6)], [loc(7, 3)]), 2000,
          result(final, A, 1, true, true)),
     last(A, climb).
+
+test(never_dies_in_random_worlds) :-
+    forall(between(1, 15, Seed),
+           (   random_world(Seed, 6, W),
+               play(W, 3000, result(End, A, _, Alive, Climbed)),
+               (   End == final, Alive == true, Climbed == true, last(A, climb)
+               ->  true
+               ;   format(user_error, "seed ~w: ~q ~q~n", [Seed, W, result(End, Alive, Climbed)]),
+                   fail
+               )
+           )).
 
 :- end_tests(wumpus_agent).
