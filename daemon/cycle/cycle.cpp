@@ -156,8 +156,10 @@ void Cycle::absorb_exogenous_events() {
         term_t extended = PL_new_term_ref();
         prolog::cons(extended, action, history_);
         prolog::put(history_, extended);
-        std::string text = text_of(action);
-        log::info("cycle") << "exogenous " << text << " (" << event.source << ")";
+        // Port events arrive in canonical (writeq) text already.
+        std::string text = event.kind == em::ExogEvent::Kind::action ? event.text : text_of(action);
+        // One line per event would flood the log under a burst: the trace has them all.
+        log::debug("cycle") << "exogenous " << text << " (" << event.source << ")";
         trace_.exog(text, event.source, event.arrived);
         note_action(text);
     }
