@@ -24,7 +24,12 @@
       4. no gold yet: walk to the nearest safe unvisited square;
       5. no gold yet and the Wumpus is known to lie in line with some safe
          square: walk there (then 1 shoots);
-      6. walk back to loc(1,1) and climb out.
+      6. no gold yet, the arrow still there, and a square known pit-free
+         but maybe the Wumpus's lies straight ahead in some direction:
+         face it, shoot and smell (no scream: the Wumpus is not in that
+         line; a scream: it is dead; either way the square is safe);
+      7. the same from a safe square to walk to;
+      8. walk back to loc(1,1) and climb out.
     It only ever steps onto squares it knows to be safe (no pit, no live
     Wumpus): moveFwd is possible only then. Paths are planned by
     breadth-first search (wumpus_path.pl) over the squares known safe,
@@ -79,11 +84,16 @@ adjacent(L, L1) :-
 near(L, L) :- location(L).
 near(L, L1) :- adjacent(L, L1).
 
-% inDir(+From, +To, ?D): To lies straight ahead of From facing D.
-inDir(loc(X, Y), loc(X1, Y), right) :- X1 > X.
-inDir(loc(X, Y), loc(X1, Y), left) :- X1 < X.
-inDir(loc(X, Y), loc(X, Y1), up) :- Y1 > Y.
-inDir(loc(X, Y), loc(X, Y1), down) :- Y1 < Y.
+% inDir(+From, ?To, ?D): To lies straight ahead of From facing D (an
+% unbound To is generated: conditions may ask for it, negated too).
+inDir(From, To, D) :-
+    ( ground(To) -> true ; location(To) ),
+    in_dir(From, To, D).
+
+in_dir(loc(X, Y), loc(X1, Y), right) :- X1 > X.
+in_dir(loc(X, Y), loc(X1, Y), left) :- X1 < X.
+in_dir(loc(X, Y), loc(X, Y1), up) :- Y1 > Y.
+in_dir(loc(X, Y), loc(X, Y1), down) :- Y1 < Y.
 
                  /* Fluents */
 
@@ -94,6 +104,8 @@ fun_fluent(hasArrow).
 fun_fluent(hasGold).
 fun_fluent(aliveWumpus).
 fun_fluent(locWumpus).
+fun_fluent(shotFrom).
+fun_fluent(shotDir).
 fun_fluent(isPit(L)) :- location(L).
 fun_fluent(isGold(L)) :- location(L).
 fun_fluent(visited(L)) :- location(L).
@@ -104,6 +116,8 @@ initially(inDungeon, false).
 initially(hasArrow, true).
 initially(hasGold, false).
 initially(aliveWumpus, true).
+initially(shotFrom, none).
+initially(shotDir, none).
 initially(locWumpus, L) :- location(L), L \== loc(1, 1).
 initially(isPit(L), V) :-
     location(L),
@@ -144,6 +158,8 @@ causes(climb, inDungeon, false, true).
 causes(moveFwd, locAgent, L, ahead(locAgent, dirAgent, L)).
 causes(turn, dirAgent, D, clockwise(dirAgent, D)).
 causes(shootFwd, hasArrow, false, true).
+causes(shootFwd, shotFrom, L, locAgent = L).
+causes(shootFwd, shotDir, D, dirAgent = D).
 causes(scream, aliveWumpus, false, true).
 causes(pickGold, hasGold, true, true).
 causes(pickGold, isGold(L), false, locAgent = L).
@@ -166,6 +182,13 @@ settles(senseBreeze, 1, isPit(L), true,
 % No stench: the Wumpus is not here nor next door; a stench: it is.
 rejects(smell, 0, locWumpus, L, near(locAgent, L)).
 rejects(smell, 1, locWumpus, L, and(location(L), neg(near(locAgent, L)))).
+% The arrow is gone and the Wumpus has not screamed: it is not in the
+% arrow's line. (A scream travels before the outcome of the next action,
+% so by the smell after the shot it is in the history; had it not been,
+% the Wumpus is dead all the same.)
+rejects(smell, _, locWumpus, L,
+        and(hasArrow = false,
+            and(aliveWumpus = true, and(location(L), inDir(shotFrom, L, shotDir))))).
 
                  /* Knowledge the programs use */
 
@@ -189,6 +212,17 @@ proc(hunt_next(A),
                                       and(safe(l), some(d, direction, inDir(l, locWumpus, d)))),
                                T),
                  apply(first_move, [plan_explore, locAgent, dirAgent, T, S, A]))))).
+% Unsure: no pit, not visited, but maybe the Wumpus. An arrow shot along
+% a line through it makes it safe: the Wumpus dies or is not there.
+proc(unsure(L), and(isPit(L) = false, and(visited(L) = false, neg(know(safe(L)))))).
+proc(gamble_line(X, D), and(location(X), and(unsure(X), inDir(locAgent, X, D)))).
+proc(gamble_next(A),
+     and(safe_squares(S),
+         and(findall_known(l, and(location(l),
+                                  and(safe(l), and(location(X),
+                                                   and(unsure(X), inDir(l, X, _))))),
+                           T),
+             apply(first_move, [plan_explore, locAgent, dirAgent, T, S, A])))).
 proc(home_next(A),
      and(safe_squares(S),
          apply(first_move, [plan_path, locAgent, dirAgent, [loc(1, 1)], S, A]))).
@@ -199,6 +233,7 @@ proc(face(D), while(neg(dirAgent = D), turn)).
 proc(sense_here, [smell, senseBreeze, senseGold]).
 proc(explore, pi(a, [?(explore_next(a)), a])).
 proc(hunt, pi(a, [?(hunt_next(a)), a])).
+proc(gamble_walk, pi(a, [?(gamble_next(a)), a])).
 proc(go_home, while(neg(locAgent = loc(1, 1)), pi(a, [?(home_next(a)), a]))).
 
 proc(mainControl(1),
@@ -211,6 +246,10 @@ proc(mainControl(1),
              interrupt(and(inDungeon = true, visited(locAgent) = false), sense_here),
              interrupt(and(inDungeon = true, hasGold = false), explore),
              interrupt(and(inDungeon = true, and(hasGold = false, hasArrow = true)), hunt),
+             interrupt([d, x], and(inDungeon = true,
+                                   and(hasGold = false, and(hasArrow = true, gamble_line(x, d)))),
+                       [face(d), shootFwd, smell]),
+             interrupt(and(inDungeon = true, and(hasGold = false, hasArrow = true)), gamble_walk),
              interrupt(inDungeon = true, [go_home, climb])
            ])
      ]).

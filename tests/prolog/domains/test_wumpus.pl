@@ -52,6 +52,17 @@ test(shoots_the_located_wumpus) :-
     once(nth1(P, A, pickGold)),
     S < P,
     last(A, climb).
+test(stench_at_start_shoot_to_learn_hit) :-
+    % a stench at (1,1): the Wumpus is at (2,1) or (1,2); shooting right
+    % kills it (a scream) and both squares are safe
+    play(world(4, loc(2, 1), [], [loc(3, 3)]), 600, result(final, A, 1, true, true)),
+    A = [enter, smell, senseBreeze, senseGold, shootFwd, moveFwd|_],
+    count(shootFwd, A, 1).
+test(stench_at_start_shoot_to_learn_miss) :-
+    % the same with the Wumpus at (1,2): no scream, so it is not in row 1
+    play(world(4, loc(1, 2), [], [loc(3, 3)]), 600, result(final, A, 1, true, true)),
+    A = [enter, smell, senseBreeze, senseGold, shootFwd, smell, moveFwd|_],
+    count(shootFwd, A, 1).
 test(eight_by_eight) :-
     play(world(8, loc(5, 5), [loc(3, 2), loc(6, 7), loc(2, 6)], [loc(7, 3)]), 2000,
          result(final, A, 1, true, true)),
