@@ -87,8 +87,8 @@ test(unknown_bool, [true(B == unknown)]) :-
 test(goal_over_all_values) :-
     known(treasure > 1, []),
     \+ known(treasure > 2, []).
-test(no_initial_value, [error(existence_error(initial_value, _))]) :-
-    pvals(nothing_declared, [], _), fail ; pvals(seen(9), [], _).
+test(no_initial_value, [error(existence_error(initial_value, seen(9)))]) :-
+    know:has_val(seen(9), _, []).
 
 :- end_tests(know_initial).
 
