@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <ctime>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -49,23 +50,27 @@ inline void write(Level level, std::string_view component, std::string_view mess
 }
 
 // log::info("em") << "device " << name << " connected";
+// The stream is made only when the level is on: a disabled line on a hot
+// path (a debug line per step) costs one comparison.
 class Line {
 public:
-    Line(Level level, std::string_view component) : level_(level), component_(component) {}
+    Line(Level level, std::string_view component) : level_(level), component_(component) {
+        if (enabled(level_)) out_.emplace();
+    }
     Line(const Line&) = delete;
     ~Line() {
-        if (enabled(level_)) write(level_, component_, out_.str());
+        if (out_) write(level_, component_, out_->str());
     }
     template <typename T>
     Line& operator<<(const T& value) {
-        if (enabled(level_)) out_ << value;
+        if (out_) *out_ << value;
         return *this;
     }
 
 private:
     Level level_;
     std::string_view component_;
-    std::ostringstream out_;
+    std::optional<std::ostringstream> out_;
 };
 
 inline Line error(std::string_view component) { return Line(Level::error, component); }
