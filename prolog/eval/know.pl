@@ -63,6 +63,8 @@ by those after the rolled actions, so a step costs the same at any length
 of the run; executed actions, last outcomes and the last action are kept.
 */
 
+:- use_module(projector_common, [ system_action/1, before/2, assume/4, domain/2, getdomain/2 ]).
+
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(error)).
@@ -773,59 +775,6 @@ calc_arg(A, A1, H) :-
 known_subf(H, T, T1) :-
     findall(T2, subf(T, T2, H, [], _), Ts),
     sort(Ts, [T1]).
-
-%!  system_action(?A) is nondet.
-%
-%   A is handled by the cycle, never sent to a device.
-system_action(e(_, _)).
-system_action(stop_interrupts).
-system_action(sim(_)).
-system_action(wait).
-system_action(halt_exec).
-system_action(abort_exec).
-system_action(break_exec).
-system_action(pause_exec).
-system_action(reset_exec).
-system_action(debug_exec).
-system_action(start_exec).
-system_action(test(_)).
-
-%!  before(+H1, +H2) is semidet.
-%
-%   History H1 is a prefix in time (a suffix of the list) of history H2.
-before(H1, H2) :-
-    append(_, H1, H2),
-    !.
-
-%!  assume(+F, +V, +H, -H1) is det.
-%
-%   H1 is H where fluent F is taken to be known to have value V (until an
-%   action changes it), recorded as `e(F,V)`.
-assume(F, V, H, [e(F, V)|H]).
-
-%!  domain(?V, +D) is nondet.
-%
-%   V is an element of domain D: a list, or the name of a domain the
-%   application defines as a list (`fl([1,2,3])`) or as a generator
-%   (`location(L)`).
-domain(V, D) :-
-    getdomain(D, L),
-    member(V, L).
-
-%!  getdomain(+D, -L) is det.
-%
-%   L is the list of the elements of domain D (see domain/2).
-getdomain(D, L) :-
-    is_list(D),
-    !,
-    L = D.
-getdomain(D, L) :-
-    must_be(callable, D),
-    findall(X, call(user:D, X), Xs),
-    (   Xs = [L0], is_list(L0)
-    ->  L = L0
-    ;   L = Xs
-    ).
 
 %!  debug_snapshot(+H, -Pairs) is det.
 %
