@@ -21,7 +21,8 @@ wanted() {  # NAME: run it when no filter is given, or when a filter word matche
 # Figures printed as `name value` or `name: value [unit]` become `name: value unit`.
 normalize() {
   awk '
-    /^[a-z0-9_]+:? +-?[0-9][0-9.e+]*( |$)/ {
+    # a figure line has a name, a value and at most a unit (other lines are detail)
+    /^[a-z0-9_]+:? +-?[0-9][0-9.e+]*( |$)/ && NF <= 3 {
       name = $1; sub(/:$/, "", name); value = $2; unit = $3
       if (unit == "") {
         if (name ~ /_us(_|$)/) unit = "us"
