@@ -39,7 +39,7 @@ struct Options {
     std::string projector;
     std::string roll;
     std::string sensing_script;
-    unsigned short em_port = 0;
+    int em_port = -1;  // not given: the application's address, else any free port
     std::vector<std::string> devices;  // --device NAME=COMMAND
     double action_timeout = 30;        // seconds; 0: no limit
     std::string trace_path;
@@ -75,8 +75,9 @@ void add_options(CLI::App& app, Options& options) {
         ->check(CLI::ExistingFile)
         ->group("Devices");
     app.add_option("--em-port", options.em_port,
-                   "Port the environment manager listens on for devices, on 127.0.0.1 (0: any free port)")
-        ->capture_default_str()
+                   "Port the environment manager listens on for devices, on 127.0.0.1 (0: any free port; "
+                   "default: the application's server_port/1 or em_address/2, else any free port)")
+        ->check(CLI::Range(0, 65535))
         ->group("Devices");
     app.add_option("--device", options.devices,
                    "Start a device manager, NAME=COMMAND (a shell command; host=H port=P is appended, "
@@ -196,6 +197,21 @@ void start_devices(em::EnvironmentManager& environment, const std::vector<std::s
     for (const em::DeviceSpec& spec : specs) environment.start_device(spec);
 }
 
+// The port a legacy main file asks the environment manager to listen on
+// (server_port/1, em_address/2); 0 when it names none.
+int application_em_port() {
+    prolog::Frame frame;
+    const prolog::Predicate em_address("legacy_devices", "em_address", 2);
+    term_t args = PL_new_term_refs(2);
+    int port = 0;
+    try {
+        if (em_address.call(args) && PL_get_integer(args + 1, &port) && port > 0 && port <= 65535) return port;
+    } catch (const prolog::PrologError& error) {
+        log::warn("em") << "the application's EM address: " << error.what();
+    }
+    return 0;
+}
+
 // SIGINT and SIGTERM are taken by one thread with sigwait (blocked everywhere
 // else, before any thread starts), which asks the cycle to stop cleanly.
 std::atomic<cycle::Cycle*> g_running_cycle{nullptr};
@@ -256,11 +272,24 @@ int run(const Options& options, const char* argv0) {
     std::unique_ptr<em::EnvironmentManager> environment;
     try {
         em::EnvironmentManagerConfig em_config;
-        em_config.port = options.em_port;
+        const int asked_port = options.em_port >= 0 ? -1 : application_em_port();
+        em_config.port = static_cast<unsigned short>(options.em_port >= 0 ? options.em_port
+                                                     : asked_port > 0 ? asked_port : 0);
         em_config.action_timeout = std::chrono::milliseconds(static_cast<long>(options.action_timeout * 1000));
-        environment = std::make_unique<em::EnvironmentManager>(
-            em_config, &internal, &queue,
-            [&trace](const em::DeviceEvent& e) { trace->device(e.device, em::device_event_name(e.kind)); });
+        auto device_event = [&trace](const em::DeviceEvent& e) {
+            trace->device(e.device, em::device_event_name(e.kind));
+        };
+        try {
+            environment = std::make_unique<em::EnvironmentManager>(em_config, &internal, &queue, device_event);
+        } catch (const std::exception& error) {
+            if (asked_port <= 0) throw;
+            // The old systems needed a fixed port; devices here are told the
+            // real one, so a taken port need not stop the application.
+            log::warn("em") << "the application's port " << asked_port << " is not free (" << error.what()
+                            << "): listening on any free port";
+            em_config.port = 0;
+            environment = std::make_unique<em::EnvironmentManager>(em_config, &internal, &queue, device_event);
+        }
         start_devices(*environment, options.devices);
     } catch (const std::exception& error) {
         log::error("em") << error.what();
