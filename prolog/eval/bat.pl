@@ -62,14 +62,17 @@ database too, so rolling never changes what a program does.
 %!  default_roll_policy(-Policy) is det.
 %
 %   The policy used when the domain gives no roll_parameters/3 and none
-%   was set: roll(0, 0, 0). The database is rolled forward through every
-%   action before the next step, so conditions are evaluated against the
-%   current database and a step costs the same at the 100th and at the
-%   100 000th action. Nothing a program can observe is lost: the executed
+%   was set: roll(10, 20, 0). The history never holds more than 20
+%   actions: past 20 the database is rolled forward through all of them
+%   (past 10 when the agent is idle in `wait`), so a condition regresses
+%   over at most 20 actions and a step costs the same at the 100th and at
+%   the 100 000th action. Rolling in batches costs less than rolling each
+%   action as it comes (the database is rewritten once per batch, and
+%   most steps do not touch it). Nothing a program can observe is lost: the executed
 %   actions (haveExecuted/1), the last sensing outcomes (sensed/3), the
 %   last action (interrupts_running) stay in the database, and search
 %   paths compare history positions (projector:history_position/2).
-default_roll_policy(roll(0, 0, 0)).
+default_roll_policy(roll(10, 20, 0)).
 
                  /*******************************
                  *        INITIALIZATION        *

@@ -61,6 +61,12 @@ public:
             steps.push_back(cpu_stamps_[i + 1] - cpu_stamps_[i]);
         return median(steps);
     }
+    // Mean over the whole run: batched rolling shows here, not in medians.
+    double mean_us() const {
+        if (stamps_.size() < 2) return -1;
+        return std::chrono::duration<double, std::micro>(stamps_.back() - stamps_.front()).count() /
+               static_cast<double>(stamps_.size() - 1);
+    }
     static double median(std::vector<double> values) {
         if (values.empty()) return -1;
         std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
@@ -102,6 +108,7 @@ int main(int argc, char** argv) {
     for (int i = 0; i < 3; ++i)
         std::printf("%s: %.2f us\n", kCpuNames[i], device.median_cpu_us(kMarks[i]));
     std::printf("step_ratio_h100k_h100: %.2f ratio\n", device.median_us(kMarks[2]) / first);
+    std::printf("step_us_mean: %.2f us\n", device.mean_us());
     std::printf("step_actions_per_s: %.0f actions/s\n", total / seconds);
     PL_cleanup(0);
     return 0;
