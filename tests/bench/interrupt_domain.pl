@@ -2,6 +2,7 @@
 % plans 40 actions deep that has no solution, so each step is a search that
 % would take far longer than the run; every `tick` that arrives over the
 % exogenous port aborts it, enters the history, and the search starts again.
+:- discontiguous prim_action/1.
 prim_action(left).
 prim_action(right).
 poss(left, true).
