@@ -39,6 +39,7 @@ database too, so rolling never changes what a program does.
 */
 
 :- use_module(projector_common, [ system_action/1, before/2, assume/4, domain/2, getdomain/2 ]).
+:- use_module(roll_policy, [ kept_actions/2, split_history/4 ]).
 
 :- use_module(library(lists)).
 :- use_module(library(apply)).
@@ -49,7 +50,6 @@ database too, so rolling never changes what a program does.
     db_executed/2,        % Key, Action: an action rolled past (Key: executed_key/2)
     db_sensed/2,          % Action, Outcome: last outcome of a rolled sensing action
     cached_val/4,         % Fluent, Length, History, Value
-    policy/1,             % explicit roll policy (set_roll_policy/1)
     defined/1,            % Name/Arity of a domain predicate that exists
     fluent_key/3,         % Name, Arity, sure|check: declared fluents (from clause heads)
     no_cache/0,           % cache/1 never succeeds
@@ -94,7 +94,7 @@ initializeDB :-
     index_domain,
     effect_clauses,
     index_fluents,
-    update_policy,
+    roll_policy:update_policy(bat),
     retractall(condition_form(_, _, _)),
     set_flag(bat_forms, 0),
     retractall(initialized),
@@ -676,83 +676,28 @@ snapshot_pair(H, F, F-V) :-
 %   Policy is `default` (the domain's roll_parameters/3, else
 %   default_roll_policy/1), `off` (never roll) or `roll(L,M,N)`: may roll
 %   once the history is longer than L, must once longer than M, keep the
-%   last N actions.
+%   last N actions (roll_policy:set_policy/2).
 set_roll_policy(P) :-
-    var(P),
-    !,
-    instantiation_error(P).
-set_roll_policy(default) :-
-    !,
-    retractall(policy(_)),
-    update_policy.
-set_roll_policy(off) :-
-    !,
-    retractall(policy(_)),
-    assertz(policy(off)),
-    update_policy.
-set_roll_policy(roll(L, M, N)) :-
-    !,
-    must_be(nonneg, L),
-    must_be(nonneg, M),
-    must_be(nonneg, N),
-    retractall(policy(_)),
-    assertz(policy(roll(L, M, N))),
-    update_policy.
-set_roll_policy(P) :-
-    domain_error(roll_policy, P).
+    roll_policy:set_policy(bat, P).
 
 %!  roll_policy(-Policy) is det.
 %
 %   Policy is the policy in force: `off` or `roll(L,M,N)`.
 roll_policy(P) :-
-    policy(P0),
-    !,
-    P = P0.
-roll_policy(roll(L, M, N)) :-
-    current_predicate(user:roll_parameters/3),
-    user:roll_parameters(L, M, N),
-    !.
-roll_policy(P) :-
-    default_roll_policy(P).
-
-% The policy in force, computed when it may change (initializeDB/0,
-% set_roll_policy/1), not at every step.
-update_policy :-
-    roll_policy(P),
-    (   P = roll(L, M, N)
-    ->  true
-    ;   L = -1, M = -1, N = -1
-    ),
-    set_flag(bat_roll_l, L),
-    set_flag(bat_roll_m, M),
-    set_flag(bat_roll_n, N).
-
-% The policy in force is kept in flags, read at every step; -1 when off.
-roll_limit(Which, Limit) :-
-    get_flag(Which, Limit),
-    Limit >= 0.
+    roll_policy:policy(bat, P).
 
 %!  must_roll(+H) is semidet.
 %
 %   The history is longer than the policy's M: roll_db/2 must be called.
 must_roll(H) :-
-    roll_limit(bat_roll_m, M),
-    longer_than(H, M).
+    roll_policy:must_roll(bat, H).
 
 %!  can_roll(+H) is semidet.
 %
 %   The history is longer than the policy's L: rolling is worth it when
 %   there is idle time.
 can_roll(H) :-
-    roll_limit(bat_roll_l, L),
-    longer_than(H, L).
-
-longer_than([_|H], N) :-
-    (   N =:= 0
-    ->  true
-    ;   N1 is N - 1,
-        longer_than(H, N1)
-    ).
+    roll_policy:can_roll(bat, H).
 
 %!  roll_db(+H, -H1) is det.
 %
@@ -760,7 +705,7 @@ longer_than([_|H], N) :-
 %   the policy; all of H is kept when rolling is off); H1 is those N.
 roll_db(H, H1) :-
     ensure_initialized,
-    (   roll_limit(bat_roll_n, N)
+    (   kept_actions(bat, N)
     ->  split_history(N, H, H1, Old),
         reverse(Old, Chrono),
         progress_all(Chrono),
@@ -773,12 +718,6 @@ progress_all([A|As]) :-
     progress(A),
     progress_all(As).
 
-% split_history(+N, +H, -Keep, -Old): Keep is the first N entries of H.
-split_history(0, H, [], H) :- !.
-split_history(_, [], [], []) :- !.
-split_history(N, [A|H], [A|Keep], Old) :-
-    N1 is N - 1,
-    split_history(N1, H, Keep, Old).
 
 % progress(+A): apply A to the database; each effect is computed in the
 % database the previous actions produced, all before any is stored.

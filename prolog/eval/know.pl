@@ -64,6 +64,7 @@ of the run; executed actions, last outcomes and the last action are kept.
 */
 
 :- use_module(projector_common, [ system_action/1, before/2, assume/4, domain/2, getdomain/2 ]).
+:- use_module(roll_policy, [ kept_actions/2, split_history/4, longer_than/2 ]).
 
 :- use_module(library(lists)).
 :- use_module(library(apply)).
@@ -77,7 +78,6 @@ of the run; executed actions, last outcomes and the last action are kept.
     db_last/1,            % the most recent action rolled past
     cached_pv/2,          % Hash of Fluent-History, Values
     instances_memo/3,     % Key, History, List: findall_known/3 results
-    policy/1,             % explicit roll policy (set_roll_policy/1)
     defined/1,            % Name/Arity of a domain predicate that exists
     fluent_key/3,         % Name, Arity, sure|check: declared fluents
     any_fluent_key/0,     % some declaration has a variable head
@@ -108,6 +108,7 @@ initializeDB :-
     retractall(instances_memo(_, _, _)),
     index_domain,
     index_fluents,
+    roll_policy:update_policy(know),
     retractall(initialized),
     assertz(initialized).
 
@@ -802,61 +803,28 @@ snapshot_pair(H, F, F-V) :-
 %   Policy is `default` (the domain's roll_parameters/3, else
 %   default_roll_policy/1), `off` (never roll) or `roll(L,M,N)`: may roll
 %   once the history is longer than L, must once longer than M, keep the
-%   last N actions.
+%   last N actions (roll_policy:set_policy/2).
 set_roll_policy(P) :-
-    var(P),
-    !,
-    instantiation_error(P).
-set_roll_policy(default) :-
-    !,
-    retractall(policy(_)).
-set_roll_policy(off) :-
-    !,
-    retractall(policy(_)),
-    assertz(policy(off)).
-set_roll_policy(roll(L, M, N)) :-
-    !,
-    must_be(nonneg, L),
-    must_be(nonneg, M),
-    must_be(nonneg, N),
-    retractall(policy(_)),
-    assertz(policy(roll(L, M, N))).
-set_roll_policy(P) :-
-    domain_error(roll_policy, P).
+    roll_policy:set_policy(know, P).
 
 %!  roll_policy(-Policy) is det.
 %
 %   Policy is the policy in force: `off` or `roll(L,M,N)`.
 roll_policy(P) :-
-    policy(P0),
-    !,
-    P = P0.
-roll_policy(roll(L, M, N)) :-
-    current_predicate(user:roll_parameters/3),
-    user:roll_parameters(L, M, N),
-    !.
-roll_policy(P) :-
-    default_roll_policy(P).
+    roll_policy:policy(know, P).
 
 %!  must_roll(+H) is semidet.
 %
 %   The history is longer than the policy's M: roll_db/2 must be called.
 must_roll(H) :-
-    roll_policy(roll(_, M, _)),
-    longer_than(H, M).
+    roll_policy:must_roll(know, H).
 
 %!  can_roll(+H) is semidet.
 %
 %   The history is longer than the policy's L: rolling is worth it when
 %   there is idle time.
 can_roll(H) :-
-    roll_policy(roll(L, _, _)),
-    longer_than(H, L).
-
-longer_than(H, N) :-
-    length(Prefix, N),
-    append(Prefix, [_|_], H),
-    !.
+    roll_policy:can_roll(know, H).
 
 %!  roll_db(+H, -H1) is det.
 %
@@ -864,7 +832,7 @@ longer_than(H, N) :-
 %   the policy; all of H is kept when rolling is off); H1 is those N.
 roll_db(H, H1) :-
     ensure_initialized,
-    (   roll_policy(roll(_, _, N))
+    (   kept_actions(know, N)
     ->  split_history(N, H, H1, Old),
         reverse(Old, Chrono),
         maplist(progress, Chrono),
@@ -873,11 +841,6 @@ roll_db(H, H1) :-
     ;   H1 = H
     ).
 
-split_history(0, H, [], H) :- !.
-split_history(_, [], [], []) :- !.
-split_history(N, [A|H], [A|Keep], Old) :-
-    N1 is N - 1,
-    split_history(N1, H, Keep, Old).
 
 % progress(+A): the possible values of every fluent A may affect, computed
 % against the database, all before any is stored.
