@@ -16,7 +16,18 @@ port=$(( 20000 + RANDOM % 20000 ))
 pid=$!
 for _ in $(seq 100); do nc -z 127.0.0.1 "$port" 2>/dev/null && break; sleep 0.05; done
 sleep 0.3  # let the first search start
-for i in $(seq "$events"); do echo "tick"; sleep 0.004; done | nc -q 2 127.0.0.1 "$port" > "$tmp/replies"
+# One connection, one event every 4 ms (a sender that forks nothing, so the
+# load generator does not compete with the daemon for the cores).
+python3 - "$port" "$events" > "$tmp/replies" <<'PY'
+import socket, sys, time
+port, events = int(sys.argv[1]), int(sys.argv[2])
+with socket.create_connection(("127.0.0.1", port), timeout=10) as s:
+    reader = s.makefile("r")
+    for _ in range(events):
+        s.sendall(b"tick\n")
+        sys.stdout.write(reader.readline())
+        time.sleep(0.004)
+PY
 sleep 0.3
 kill -TERM "$pid"; wait "$pid" || true
 
