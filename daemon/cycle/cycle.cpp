@@ -119,7 +119,7 @@ bool Cycle::iterate(RunStatus& status) {
         case StepKind::interrupted:
             return true;  // same configuration; the events enter the history next
         case StepKind::trans:
-            return act(next_program, next_history, status);
+            return act(next_program, next_history);
     }
     return false;
 }
@@ -192,7 +192,7 @@ Cycle::StepKind Cycle::compute_step(term_t next_program, term_t next_history) {
     }
 }
 
-bool Cycle::act(term_t next_program, term_t next_history, RunStatus& status) {
+bool Cycle::act(term_t next_program, term_t next_history) {
     term_t action = PL_new_term_ref();
     if (!added_action(history_, next_history, action)) {
         prolog::put(program_, next_program);
@@ -252,7 +252,6 @@ bool Cycle::act(term_t next_program, term_t next_history, RunStatus& status) {
     execute_domain_action(action, next_history, after_action);
     prolog::put(program_, next_program);
     prolog::put(history_, after_action);
-    (void)status;
     return true;
 }
 

@@ -54,7 +54,7 @@ private:
     void roll_forward(const prolog::Predicate& condition);
     void absorb_exogenous_events();
     StepKind compute_step(term_t next_program, term_t next_history);
-    bool act(term_t next_program, term_t next_history, RunStatus& status);
+    bool act(term_t next_program, term_t next_history);
     void execute_domain_action(term_t action, term_t history_with_action, term_t next_history);
     // as_given: the --program text when there is one; else proc(main, _).
     void start_main_program(bool as_given);
