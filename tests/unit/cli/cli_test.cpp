@@ -56,6 +56,16 @@ TEST(Cli, NamedControlOfTheNewerGeneration) {
     EXPECT_NE(r.output.find(R"j("history_length":2)j"), std::string::npos) << r.output;
 }
 
+TEST(Cli, RuntimeFaultExitsThree) {
+    // A condition that calls an undefined predicate: an error in the middle
+    // of the run, reported with Prolog's message, traced, exit code 3.
+    Result r = run(kData + "tiny_domain.pl --program '[step, ?(no_such_goal(1)), go_home]' --trace -");
+    EXPECT_EQ(r.code, 3) << r.output;
+    EXPECT_NE(r.output.find("no_such_goal/1"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(R"j("kind":"end")j"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(R"j("status":"error")j"), std::string::npos) << r.output;
+}
+
 TEST(Cli, SyntaxErrorIsALoadErrorWithFileAndLine) {
     Result r = run(kData + "syntax_error_domain.pl");
     EXPECT_EQ(r.code, 2) << r.output;
