@@ -1,4 +1,5 @@
-// exog_ingest_per_s: exogenous events accepted per second over the port, with
+// exog_port_ingest_per_s (the port alone, in-process; exog_ingest_daemon.sh measures
+// exog_ingest_per_s through the whole daemon): exogenous events accepted per second over the port, with
 // the daemon's own pieces (ExogServer, ExogPortHandler reading every line with
 // Prolog and checking exog_action/1, the cycle's ExogQueue), over real TCP on
 // loopback. Several connections send as fast as they can while reading their
@@ -142,7 +143,7 @@ int main(int argc, char** argv) {
     const bool complete = ok == total && static_cast<long>(queued.size()) == total && ordered;
     std::printf("events %ld connections %d seconds %.3f accepted %ld queued %zu in_order %s\n", total,
                 connections, seconds, ok, queued.size(), ordered ? "yes" : "no");
-    std::printf("exog_ingest_per_s %.0f\n", complete ? total / seconds : 0.0);
+    std::printf("exog_port_ingest_per_s %.0f\n", complete ? total / seconds : 0.0);
     std::fflush(stdout);
     PL_cleanup(0);
     return complete ? 0 : 1;
