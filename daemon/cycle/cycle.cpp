@@ -160,6 +160,7 @@ void Cycle::absorb_exogenous_events() {
         std::string text = event.kind == em::ExogEvent::Kind::action ? event.text : text_of(action);
         // One line per event would flood the log under a burst: the trace has them all.
         log::debug("cycle") << "exogenous " << text << " (" << event.source << ")";
+        if (interrupt_to_record_) record_interrupt(event, text);
         trace_.exog(text, event.source, event.arrived);
         note_action(text);
     }
@@ -332,21 +333,26 @@ void Cycle::execute_domain_action(term_t action, term_t history_with_action, ter
 }
 
 void Cycle::note_interrupt() {
-    auto left = std::chrono::steady_clock::now();
-    std::optional<em::ExogEvent> cause = queue_.oldest();
-    if (!cause) {
-        log::debug("cycle") << "step interrupted (stop request)";
-        return;
-    }
-    // From the moment the event was read to the moment the step is left.
-    double latency_us = std::chrono::duration<double, std::micro>(left - cause->received).count();
-    double queued_us = std::chrono::duration<double, std::micro>(cause->queued - cause->received).count();
-    log::debug("cycle") << "step interrupted by " << cause->text << " after " << latency_us << " us";
-    if (trace_.enabled())
-        trace_.record("interrupt", {{"term", cause->text},
-                                    {"source", cause->source},
-                                    {"latency_us", std::round(latency_us * 10) / 10},
-                                    {"queued_after_us", std::round(queued_us * 10) / 10}});
+    // The event that caused it may still be being checked (announced by
+    // the port): its record is written when it enters the history.
+    interrupted_at_ = std::chrono::steady_clock::now();
+    interrupt_to_record_ = true;
+    log::debug("cycle") << "step interrupted";
+}
+
+void Cycle::record_interrupt(const em::ExogEvent& cause, const std::string& text) {
+    interrupt_to_record_ = false;
+    if (cause.received > interrupted_at_ || !trace_.enabled()) return;  // not its cause
+    auto us = [](auto from, auto to) {
+        return std::round(std::chrono::duration<double, std::micro>(to - from).count() * 10) / 10;
+    };
+    // From the moment the line was read to the moment the step was left,
+    // and to the moment the event is in the history.
+    trace_.record("interrupt", {{"term", text},
+                                {"source", cause.source},
+                                {"latency_us", us(cause.received, interrupted_at_)},
+                                {"queued_after_us", us(cause.received, cause.queued)},
+                                {"in_history_after_us", us(cause.received, std::chrono::steady_clock::now())}});
 }
 
 void Cycle::wait_for_exogenous_event() {

@@ -6,6 +6,7 @@
 #include <SWI-Prolog.h>
 
 #include <atomic>
+#include <chrono>
 #include <deque>
 #include <functional>
 #include <mutex>
@@ -59,6 +60,7 @@ private:
     // as_given: the --program text when there is one; else proc(main, _).
     void start_main_program(bool as_given);
     void note_interrupt();
+    void record_interrupt(const em::ExogEvent& cause, const std::string& text);
     void wait_for_exogenous_event();
     void hold_while_paused();
     void snapshot(term_t history);
@@ -79,6 +81,8 @@ private:
     std::atomic<bool> stop_{false};
     std::atomic<bool> paused_{false};
     std::atomic<bool> waiting_{false};
+    std::chrono::steady_clock::time_point interrupted_at_{};
+    bool interrupt_to_record_ = false;
     std::atomic<long> history_length_{0};
     mutable std::mutex recent_mutex_;
     std::deque<std::string> recent_actions_;

@@ -60,6 +60,16 @@ std::string text_of(term_t term) {
     return std::string(chars, length);
 }
 
+// `status`, `pause`, `resume` (final full stop and layout optional).
+bool is_control_request(std::string_view line) {
+    auto begin = line.find_first_not_of(" \t\r\n");
+    if (begin == std::string_view::npos) return false;
+    auto end = line.find_last_not_of(" \t\r\n");
+    std::string_view word = line.substr(begin, end - begin + 1);
+    if (!word.empty() && word.back() == '.') word.remove_suffix(1);
+    return word == "status" || word == "pause" || word == "resume";
+}
+
 std::chrono::system_clock::time_point wall_time_of(std::chrono::steady_clock::time_point received) {
     const auto age = std::chrono::steady_clock::now() - received;
     return std::chrono::system_clock::now() -
@@ -84,6 +94,13 @@ ExogPortHandler::~ExogPortHandler() = default;
 
 std::string ExogPortHandler::handle_line(std::string_view line,
                                          std::chrono::steady_clock::time_point received) {
+    // The step being computed starts unwinding while the line is checked
+    // (requests that never become events leave it alone).
+    struct Announcement {
+        em::ExogSink* sink;
+        explicit Announcement(em::ExogSink* s) : sink(s) { if (sink) sink->announce(); }
+        ~Announcement() { if (sink) sink->settle(); }
+    } announcement(is_control_request(line) ? nullptr : &sink_);
     const Decision decision = decide(line);
     if (decision.kind == "action") {
         push(decision.text, received);

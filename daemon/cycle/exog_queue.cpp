@@ -29,8 +29,23 @@ std::optional<em::ExogEvent> ExogQueue::oldest() const {
     return events_.front();
 }
 
-bool ExogQueue::begin_step(prolog::StepInterrupt& interrupt) {
+void ExogQueue::announce() {
     std::lock_guard<std::mutex> lock(mutex_);
+    ++announced_;
+    if (running_step_) running_step_->raise();
+}
+
+void ExogQueue::settle() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (announced_ > 0) --announced_;
+    changed_.notify_all();
+}
+
+bool ExogQueue::begin_step(prolog::StepInterrupt& interrupt) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    if (announced_ > 0 && events_.empty())
+        changed_.wait_for(lock, std::chrono::milliseconds(1),
+                          [&] { return announced_ == 0 || !events_.empty(); });
     if (!events_.empty()) return false;
     interrupt.begin_step();
     running_step_ = &interrupt;

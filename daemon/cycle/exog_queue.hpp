@@ -16,6 +16,8 @@ namespace indigologd::cycle {
 class ExogQueue : public em::ExogSink {
 public:
     void push(em::ExogEvent event) override;
+    void announce() override;
+    void settle() override;
 
     // Cycle thread: all pending events, oldest first.
     std::vector<em::ExogEvent> take_all();
@@ -26,7 +28,9 @@ public:
 
     // Starts an interruptible step unless events are already waiting (then
     // false: absorb them first). Together with push() under one lock, no
-    // event can slip in between "nothing pending" and "step running".
+    // event can slip in between "nothing pending" and "step running". While
+    // an announced line is still being checked it waits for the verdict (a
+    // millisecond at most) rather than start a step the event would abort.
     bool begin_step(prolog::StepInterrupt& interrupt);
     void end_step(prolog::StepInterrupt& interrupt);
 
@@ -43,6 +47,7 @@ private:
     std::condition_variable changed_;
     std::deque<em::ExogEvent> events_;
     prolog::StepInterrupt* running_step_ = nullptr;
+    int announced_ = 0;  // lines being checked (announce() not yet settled)
 };
 
 }  // namespace indigologd::cycle

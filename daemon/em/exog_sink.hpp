@@ -27,6 +27,13 @@ public:
     virtual ~ExogSink() = default;
     // Thread-safe; never blocks for long; keeps arrival order.
     virtual void push(ExogEvent event) = 0;
+
+    // A line that may be an event has arrived and is being checked: the sink
+    // may start aborting the step being computed now, so that leaving it
+    // overlaps the check. Each announce() is followed by one settle(), after
+    // the event was pushed or rejected.
+    virtual void announce() {}
+    virtual void settle() {}
 };
 
 }  // namespace indigologd::em

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # interrupt_latency_us_p50 / _p99: from the moment an event line is read from
-# the exogenous port to the moment the cycle has left the aborted step, with
+# the exogenous port to the moment the cycle has left the aborted step (and
+# interrupt_in_history_us_*: to the moment the event is in the history), with
 # the step busy in a deep search; over EVENTS events (default 1000) sent with
 # nc, one every few milliseconds. Prints `name: value unit` lines.
 set -euo pipefail
@@ -37,6 +38,7 @@ n=$(wc -l < "$tmp/lat")
 in_history=$(grep -c '"kind":"exog","term":"tick"' "$tmp/trace.jsonl" || true)
 if [ "$n" -eq 0 ]; then echo "interrupt bench: no interrupts recorded" >&2; cat "$tmp/log" >&2; exit 1; fi
 sed -n 's/.*"kind":"interrupt".*"queued_after_us":\([0-9.]*\).*/\1/p' "$tmp/trace.jsonl" | sort -n > "$tmp/queued"
+sed -n 's/.*"kind":"interrupt".*"in_history_after_us":\([0-9.]*\).*/\1/p' "$tmp/trace.jsonl" | sort -n > "$tmp/history"
 pick() { sed -n "$(( ($1 * n + 99) / 100 ))p" "${2:-$tmp/lat}"; }
 echo "interrupt_events_sent: $events events"
 echo "interrupt_events_accepted: $ok events"
@@ -45,5 +47,9 @@ echo "interrupt_count: $n interrupts"
 echo "interrupt_latency_us_p50: $(pick 50) us"
 echo "interrupt_latency_us_p99: $(pick 99) us"
 echo "interrupt_latency_us_max: $(tail -1 "$tmp/lat") us"
-# Of which: reading, checking and queueing the line on the port's thread.
+# The port announces a line before checking it, so the step unwinds while
+# the line is read and checked (interrupt_port_us: read to queued); the
+# event is in the history interrupt_in_history_us after it was read.
 echo "interrupt_port_us_p50: $(pick 50 "$tmp/queued") us"
+echo "interrupt_in_history_us_p50: $(pick 50 "$tmp/history") us"
+echo "interrupt_in_history_us_p99: $(pick 99 "$tmp/history") us"
