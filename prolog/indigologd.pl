@@ -136,9 +136,14 @@ user_proc(Name, Body) :-
 %   History1 is History with every occurrence of Action removed, and of
 %   the requests request_alias/2 names the same: the cycle drops a handled
 %   `debug` or `pause` request so that its system interrupt does not fire
-%   again.
+%   again. The projector forgets them too, had they been rolled past.
 history_without(History, Action, History1) :-
-    exclude(same_request(Action), History, History1).
+    exclude(same_request(Action), History, History1),
+    forall(request_name(Action, Name), projector:forget_executed(Name)).
+
+request_name(Action, Action).
+request_name(Action, Alias) :-
+    request_alias(Action, Alias).
 
 same_request(Action, A) :-
     (   A == Action

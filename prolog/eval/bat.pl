@@ -16,6 +16,7 @@
             roll_db/2,                % +H, -H1
             debug_snapshot/2,         % +H, -Pairs
             set_roll_policy/1,        % +Policy
+            forget_executed/1,        % +A
             roll_policy/1,            % -roll(L,M,N) or off
             has_val/3,                % ?F, ?V, +H
             subv/4                    % +Name, +X, +T, -T1
@@ -783,6 +784,17 @@ remember(A) :-
     ;   true
     ),
     remember_executed(A).
+
+%!  forget_executed(+A) is det.
+%
+%   The rolled database no longer remembers that A was executed. The
+%   cycle forgets a handled request (`debug`, `pause`) this way, in case it
+%   was rolled past before the program answered it: its system interrupt
+%   would fire again and again.
+forget_executed(A) :-
+    executed_key(A, Key),
+    forall(( clause(db_executed(Key, A0), true, Ref), A0 =@= A ),
+           erase(Ref)).
 
 % The rolled-past actions are kept once each, most recent first, so that
 % haveExecuted/1 finds them in the order a full history would.

@@ -16,6 +16,7 @@
             roll_db/2,                % +H, -H1
             debug_snapshot/2,         % +H, -Pairs
             set_roll_policy/1,        % +Policy
+            forget_executed/1,        % +A
             roll_policy/1,            % -roll(L,M,N) or off
             has_val/3                 % ?F, ?V, +H
           ]).
@@ -825,6 +826,16 @@ must_roll(H) :-
 %   there is idle time.
 can_roll(H) :-
     roll_policy:can_roll(know, H).
+
+%!  forget_executed(+A) is det.
+%
+%   The rolled database no longer remembers that A was executed. The
+%   cycle forgets a handled request (`debug`, `pause`) this way, in case it
+%   was rolled past before the program answered it: its system interrupt
+%   would fire again and again.
+forget_executed(A) :-
+    forall(( clause(db_executed(A0), true, Ref), A0 =@= A ),
+           erase(Ref)).
 
 %!  roll_db(+H, -H1) is det.
 %

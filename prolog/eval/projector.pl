@@ -18,6 +18,7 @@
             roll_db/2,                % +H, -H1
             debug_snapshot/2,         % +H, -Pairs
             set_roll_policy/1,        % +Policy
+            forget_executed/1,        % +A
             history_position/2        % +H, -Position
           ]).
 /** <module> The projector interface
@@ -122,11 +123,13 @@ roll_db(H, H1) :-
 %   Pairs are the `Fluent-Value` pairs at H.
 %!  set_roll_policy(+Policy) is det.
 %   Policy is `default`, `off` or `roll(L,M,N)`.
+%!  forget_executed(+A) is det.
+%   The rolled database no longer remembers that A was executed.
 
 forwarded([ eval/3, finalizeDB/0, handle_sensing/4, sensing/2, sensed/3,
             domain/2, getdomain/2, calc_arg/3, before/2, assume/4,
             system_action/1, must_roll/1, can_roll/1, debug_snapshot/2,
-            set_roll_policy/1 ]).
+            set_roll_policy/1, forget_executed/1 ]).
 
 :- forwarded(PIs), dynamic(PIs).
 
