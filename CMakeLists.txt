@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.16)
-project(indigologd VERSION 0.1.0 LANGUAGES CXX)
+project(indigologd VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Agent daemon that runs IndiGolog programs online against devices")
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -16,6 +17,7 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark QUIET)
+include(GNUInstallDirs)
 
 # Where the daemon finds its Prolog sources at run time (overridable with
 # INDIGOLOGD_HOME); the build tree runs against the source tree.
@@ -25,3 +27,30 @@ enable_testing()
 add_subdirectory(daemon)
 add_subdirectory(devices)
 add_subdirectory(tests)
+
+# Installed layout (relocatable: the daemon finds share/indigologd/prolog
+# beside its bin/ folder, see prolog::Runtime::prolog_dir).
+install(DIRECTORY prolog/ DESTINATION ${CMAKE_INSTALL_DATADIR}/indigologd/prolog
+        FILES_MATCHING PATTERN "*.pl")
+install(DIRECTORY domains/ DESTINATION ${CMAKE_INSTALL_DATADIR}/indigologd/domains)
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}
+        PATTERN "indigologd.1" EXCLUDE PATTERN "*.service.in" EXCLUDE)
+install(FILES README.md LICENSE CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES docs/indigologd.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+# One unit instance per application: indigologd@NAME.service.
+configure_file(docs/indigologd@.service.in indigologd@.service @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/indigologd@.service
+        DESTINATION lib/systemd/system)
+
+# cpack -G DEB in the build tree makes a Debian package of the install.
+set(CPACK_PACKAGE_NAME indigologd)
+set(CPACK_PACKAGE_VENDOR "indigologd developers")
+set(CPACK_PACKAGE_CONTACT "indigologd developers <indigologd@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_RESOURCE_FILE_LICENSE ${CMAKE_CURRENT_SOURCE_DIR}/LICENSE)
+set(CPACK_GENERATOR DEB)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION misc)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "swi-prolog-nox (>= 9.0), libc6, libstdc++6")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+include(CPack)

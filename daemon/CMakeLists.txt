@@ -14,7 +14,17 @@ target_compile_definitions(indigolog_core PUBLIC
 target_link_libraries(indigolog_core PUBLIC indigolog_em swipl::libswipl
                       nlohmann_json::nlohmann_json Threads::Threads)
 
+# The commit the daemon was configured from, for --version ("unknown" outside git).
+execute_process(COMMAND git -C ${CMAKE_SOURCE_DIR} rev-parse --short=12 HEAD
+                OUTPUT_VARIABLE INDIGOLOGD_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET RESULT_VARIABLE git_result)
+if(NOT git_result EQUAL 0 OR INDIGOLOGD_COMMIT STREQUAL "")
+  set(INDIGOLOGD_COMMIT "unknown")
+endif()
+
 add_executable(indigologd main.cpp)
 target_link_libraries(indigologd PRIVATE indigolog_core CLI11::CLI11)
+target_compile_definitions(indigologd PRIVATE INDIGOLOGD_COMMIT="${INDIGOLOGD_COMMIT}")
+install(TARGETS indigologd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The executable sits at the top of the build tree: build/indigologd.
 set_target_properties(indigologd PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

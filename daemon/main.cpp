@@ -247,6 +247,7 @@ int run(const Options& options, const char* argv0) {
 
     try {
         prolog::Runtime::initialize(argv0);
+        log::debug("indigologd") << "Prolog sources in " << prolog::Runtime::prolog_dir();
         if (!options.projector.empty()) call_projector("set_projector", options.projector);
         prolog::Runtime::load_user_files(options.files);
         if (!options.roll.empty()) call_projector("set_roll_policy", roll_policy_term(options.roll));
@@ -331,11 +332,18 @@ int run(const Options& options, const char* argv0) {
     return code;
 }
 
+// PLVERSION is major*10000 + minor*100 + patch.
+std::string version_text() {
+    return std::string("indigologd ") + INDIGOLOGD_VERSION + " (commit " + INDIGOLOGD_COMMIT +
+           ", SWI-Prolog " + std::to_string(PLVERSION / 10000) + "." +
+           std::to_string(PLVERSION / 100 % 100) + "." + std::to_string(PLVERSION % 100) + ")";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"indigologd: runs IndiGolog agent programs online against devices"};
-    app.set_version_flag("--version", std::string("indigologd ") + INDIGOLOGD_VERSION);
+    app.set_version_flag("--version", version_text());
     Options options;
     add_options(app, options);
     try {

@@ -3,6 +3,8 @@
 #include <SWI-Prolog.h>
 
 #include <cstdlib>
+#include <filesystem>
+#include <system_error>
 
 #include "prolog/frame.hpp"
 #include "prolog/predicate.hpp"
@@ -21,11 +23,25 @@ void consult_system_file(const std::string& path) {
     PL_put_atom_chars(args, path.c_str());
     if (!consult.call(args)) throw PrologError("cannot load " + path);
 }
+
+// An installed daemon (PREFIX/bin/indigologd) finds its Prolog sources in
+// PREFIX/share/indigologd/prolog, wherever PREFIX is: the tree may be moved
+// or unpacked from a package into any root.
+std::string installed_prolog_dir() {
+    std::error_code error;
+    const auto executable = std::filesystem::read_symlink("/proc/self/exe", error);
+    if (error) return {};
+    const auto dir = executable.parent_path().parent_path() / "share" / "indigologd" / "prolog";
+    if (!std::filesystem::exists(dir / "indigologd.pl", error)) return {};
+    return dir.string();
+}
 }  // namespace
 
 std::string Runtime::prolog_dir() {
     if (const char* home = std::getenv("INDIGOLOGD_HOME"); home && *home)
         return std::string(home) + "/prolog";
+    static const std::string installed = installed_prolog_dir();
+    if (!installed.empty()) return installed;
     return INDIGOLOGD_PROLOG_DIR;
 }
 

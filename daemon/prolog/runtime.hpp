@@ -15,7 +15,8 @@ public:
     static bool initialized();
 
     // The folder of indigologd's Prolog sources: $INDIGOLOGD_HOME/prolog when
-    // set, else the source tree the daemon was built from.
+    // set; else, for an installed daemon, share/indigologd/prolog beside its
+    // bin/ folder; else the source tree the daemon was built from.
     static std::string prolog_dir();
 
     // Consults the user's files into module `user`. Every error Prolog reports
