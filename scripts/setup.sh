@@ -9,7 +9,7 @@ packages=(
   swi-prolog-nox swi-prolog-core-packages   # the embedded engine, SWI-cpp2.h
   libboost-dev nlohmann-json3-dev libcli11-dev
   cmake g++ make libgtest-dev libbenchmark-dev
-  netcat-openbsd clang python3              # nc and python3 for end-to-end tests, clang for the fuzzer
+  netcat-openbsd clang python3 python3-jsonschema   # nc and python3 for end-to-end tests (trace schema), clang for the fuzzer
 )
 missing=()
 for p in "${packages[@]}"; do
