@@ -25,6 +25,9 @@ namespace {
 const char* const kUsage =
     "usage: indigolog-simulator host=H port=P [script=FILE] [default=OUTCOME]\n"
     "                           [delay_ms=N [delay_code=CODE]] [pidfile=FILE] [name=NAME] [quiet=1] [--json]\n"
+    "                           [stand_in=DEVICE]\n"
+    "  stand_in=DEVICE: the simulator speaks for a device that is not available here\n"
+    "  (hardware, a remote service) and says so on stderr\n"
     "  (--host H --port P and --script FILE work too)\n"
     "  script lines: `look(3) on` (outcome of look(3)), `* 1` (any sensing action),\n"
     "                `@N on(5)` (report exogenous on(5) after N actions; @0 at start)\n"
@@ -105,7 +108,12 @@ int main(int argc, char** argv) {
     const std::string delay_code = SimulatorScript::normalize(options.setting("delay_code"));
     if (!options.setting("pidfile").empty()) std::ofstream(options.setting("pidfile")) << ::getpid() << "\n";
 
-    DeviceClient client(options, "simulator");
+    const std::string stand_in = options.setting("stand_in");
+    DeviceClient client(options, stand_in.empty() ? "simulator" : stand_in);
+    if (!stand_in.empty())
+        std::cerr << "indigolog-simulator: the real device " << stand_in
+                  << " is not available here; the simulator stands in for it (actions printed, sensing `"
+                  << options.setting("default", "ok") << "` unless scripted)" << std::endl;
     const bool interactive = ::isatty(0);
     StdinReader stdin_reader(client);
     long executed = 0;

@@ -5,6 +5,12 @@
 // when the agent walks into a pit or a live Wumpus. It prints the grid as
 // the agent moves (on stderr; quiet=1 for none) and, when the EM lets it
 // go, a result line on stdout (and appended to result=FILE).
+//
+// rules=legacy plays by the rules of the 2002-2015 standard device
+// (Env/env_wumpus.pl, see WumpusRules): what legacy Wumpus domains expect
+// when their main file asks for virtual_wumpus. Then `scream` is reported
+// before the outcome of the shot that caused it, so that it is in the EM's
+// queue when the agent takes its next step (the old device did the same).
 #include <unistd.h>
 
 #include <cstdio>
@@ -22,12 +28,17 @@ namespace {
 const char* const kUsage =
     "usage: indigolog-wumpus host=H port=P [size=8] [ppits=10] [nogolds=1] [seed=1]\n"
     "                        [world=FILE] [quiet=1] [result=FILE] [name=wumpus] [--json]\n"
+    "                        [rules=own|legacy]\n"
     "  world=FILE plays the fixed world of FILE (lines `size N`, `wumpus X Y`,\n"
     "  `pit X Y`, `gold X Y`) instead of a random world from size/ppits/nogolds/seed\n";
 
 WorldLayout chosen_world(const DeviceOptions& o) {
     const std::string file = o.setting("world");
     if (!file.empty()) return WumpusWorld::load(file);
+    if (o.setting("rules") == "legacy")
+        return WumpusWorld::generate_legacy(std::stoi(o.setting("size", "8")), std::stoi(o.setting("ppits", "10")),
+                                            std::stoi(o.setting("nogolds", "1")),
+                                            std::stoul(o.setting("seed", "1")));
     return WumpusWorld::generate(std::stoi(o.setting("size", "8")), std::stoi(o.setting("ppits", "10")),
                                  std::stoi(o.setting("nogolds", "1")), std::stoul(o.setting("seed", "1")));
 }
@@ -45,18 +56,24 @@ void write_result(const WumpusWorld& world, const std::string& file) {
 int main(int argc, char** argv) {
     DeviceOptions options;
     WorldLayout layout;
+    WumpusRules rules = WumpusRules::own;
     try {
         options = parse_device_options(argc, argv);
         if (options.flag("help")) {
             std::cout << kUsage;
             return 0;
         }
+        const std::string rules_name = options.setting("rules", "own");
+        if (rules_name == "legacy")
+            rules = WumpusRules::legacy;
+        else if (rules_name != "own")
+            throw std::invalid_argument("rules=own or rules=legacy, not rules=" + rules_name);
         layout = chosen_world(options);
     } catch (const std::exception& e) {
         std::cerr << "indigolog-wumpus: " << e.what() << "\n" << kUsage;
         return 2;
     }
-    WumpusWorld world(std::move(layout));
+    WumpusWorld world(std::move(layout), rules);
     std::mutex mutex;
     const bool quiet = options.flag("quiet");
 
@@ -67,6 +84,10 @@ int main(int argc, char** argv) {
         if (!quiet)
             std::cerr << client.name() << ": action " << order.number << ": " << order.code << " -> " << outcome
                       << "\n" << world.render() << std::flush;
+        if (world.rules() == WumpusRules::legacy && world.take_scream()) {
+            if (!quiet) std::cerr << client.name() << ": scream" << std::endl;
+            client.report_exog("scream");  // before the outcome, which the SDK sends on our return
+        }
         return outcome;
     });
     client.on_executed([&](const ActionRequest&, const std::string&) {

@@ -29,13 +29,15 @@ char heading_mark(Heading h) {
 
 }  // namespace
 
-WumpusWorld::WumpusWorld(WorldLayout layout) : layout_(std::move(layout)) { restart(); }
+WumpusWorld::WumpusWorld(WorldLayout layout, WumpusRules rules) : layout_(std::move(layout)), rules_(rules) {
+    restart();
+}
 
 void WumpusWorld::restart() {
     golds_left_ = layout_.golds;
     agent_ = {1, 1};
     heading_ = Heading::right;
-    inside_ = false;
+    inside_ = rules_ == WumpusRules::legacy;  // the old device's robot starts inside
     alive_ = true;
     climbed_ = false;
     wumpus_alive_ = true;
@@ -65,6 +67,42 @@ WorldLayout WumpusWorld::generate(int size, int ppits, int golds, unsigned long 
         const std::size_t i = random() % free.size();
         w.golds.push_back(free[i]);
         free.erase(free.begin() + static_cast<long>(i));
+    }
+    return w;
+}
+
+WorldLayout WumpusWorld::generate_legacy(int size, int ppits, int golds, unsigned long seed) {
+    if (size < 3) throw std::invalid_argument("size must be at least 3");
+    std::mt19937 random(static_cast<std::mt19937::result_type>(seed));
+    WorldLayout w;
+    w.size = size;
+    w.id = "legacy-seed:" + std::to_string(seed);
+    std::vector<Square> taken{{1, 1}};
+    const auto is_taken = [&](Square s) { return std::find(taken.begin(), taken.end(), s) != taken.end(); };
+    // Squares strictly inside 1..size-1 on both axes: (size-1)^2 - 1 >= 3 free.
+    const auto random_free = [&] {
+        for (;;) {
+            const Square s{1 + static_cast<int>(random() % static_cast<unsigned>(size - 1)),
+                           1 + static_cast<int>(random() % static_cast<unsigned>(size - 1))};
+            if (!is_taken(s)) return s;
+        }
+    };
+    w.wumpus = random_free();
+    taken.push_back(w.wumpus);
+    for (int y = 1; y <= size; ++y)
+        for (int x = 1; x <= size; ++x) {
+            const Square s{x, y};
+            if (is_taken(s)) continue;
+            if (1 + static_cast<int>(random() % 99) <= ppits) w.pits.push_back(s);
+        }
+    taken.insert(taken.end(), w.pits.begin(), w.pits.end());
+    for (int g = 0; g < golds; ++g) {
+        bool room = false;
+        for (int y = 1; y < size && !room; ++y)
+            for (int x = 1; x < size && !room; ++x) room = !is_taken({x, y});
+        if (!room) break;
+        w.golds.push_back(random_free());
+        taken.push_back(w.golds.back());
     }
     return w;
 }
@@ -155,8 +193,70 @@ bool WumpusWorld::stench() const {
     return false;
 }
 
+bool WumpusWorld::adjacent(Square a, Square b) const {
+    for (Heading h : {Heading::right, Heading::down, Heading::left, Heading::up})
+        if (auto n = ahead(a, h); n && *n == b) return true;
+    return false;
+}
+
+// The rules of Env/env_wumpus.pl (2002-2015), learnt from its behaviour.
+std::string WumpusWorld::execute_legacy(const std::string& code) {
+    ++actions_;
+    const auto one_if = [](bool b) { return std::string(b ? "1" : "0"); };
+    if (code == "moveFwd") {
+        if (!alive_) return "failed";
+        Square next = agent_;
+        switch (heading_) {
+            case Heading::right: ++next.x; break;
+            case Heading::down: --next.y; break;
+            case Heading::left: --next.x; break;
+            case Heading::up: ++next.y; break;
+        }
+        agent_ = next;  // off the grid too: the robot falls off and dies
+        if (!in_grid(agent_) || pit_at(agent_) || (wumpus_alive_ && agent_ == layout_.wumpus)) alive_ = false;
+        return "1";
+    }
+    if (code == "turn") {
+        if (!alive_) return "failed";
+        heading_ = static_cast<Heading>((static_cast<int>(heading_) + 1) % 4);
+        return "1";
+    }
+    if (code == "shootFwd" || code == "shoot") {
+        if (!alive_ || !arrow_) return "failed";
+        arrow_ = false;
+        ++shots_;
+        // In line with the robot, its own square included; a dead Wumpus
+        // in line screams again, as it did on the old device.
+        bool hit = false;
+        for (std::optional<Square> s = agent_; s; s = ahead(*s, heading_))
+            if (*s == layout_.wumpus) hit = true;
+        if (hit) wumpus_alive_ = false;
+        if (code == "shoot") return one_if(hit);
+        scream_ = hit;
+        return "1";
+    }
+    if (code == "smell") return alive_ ? one_if(adjacent(agent_, layout_.wumpus)) : "failed";
+    if (code == "senseBreeze") {
+        if (!alive_) return "failed";
+        bool breeze_here = false;
+        for (const Square& p : layout_.pits) breeze_here = breeze_here || adjacent(agent_, p);
+        return one_if(breeze_here);
+    }
+    if (code == "senseGold") return alive_ ? one_if(gold_at(agent_)) : "failed";
+    if (code == "pickGold") {
+        if (!alive_) return "failed";
+        const auto before = golds_left_.size();
+        golds_left_.erase(std::remove(golds_left_.begin(), golds_left_.end(), agent_), golds_left_.end());
+        carried_ += static_cast<int>(before - golds_left_.size());
+        return "1";
+    }
+    if (code == "climb" && agent_ == Square{1, 1} && alive_) climbed_ = true;
+    return "ok";  // any other action: the old device printed it and answered ok
+}
+
 std::string WumpusWorld::execute(const std::string& raw) {
     const std::string code = trimmed(raw);
+    if (rules_ == WumpusRules::legacy && code != "reset") return execute_legacy(code);
     if (code == "reset") {
         restart();
         return "ok";

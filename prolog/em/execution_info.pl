@@ -3,7 +3,8 @@
             sensing_value/3,          % +Action, +Outcome, -Value
             exog_from_code/2,         % +Code, -Action
             requested_devices/3,      % +Host, +Port, -Devices
-            launch_device/3           % +Name, +Host, +Port
+            launch_device/3,          % +Name, +Host, +Port
+            app_device/3              % ?Device, ?Name, ?Generation
           ]).
 /** <module> How high-level actions map to devices, and device data back
 
@@ -12,16 +13,59 @@ both generations define it there). These predicates are what the C++ cycle
 asks before and after it has an action executed.
 */
 
+:- use_module(library(pairs)).
+:- use_module(library(lists)).
+
+%!  app_device(?Device, ?Name, ?Generation) is nondet.
+%
+%   The application asked for Device (as its main file names it: `rcx`,
+%   `clima07([quiet])`), which the environment manager runs as Name;
+%   Generation is `legacy` (2002-2015 load_device/3) or `modern`
+%   (2024-25 load_devices/1). Recorded by requested_devices/3.
+:- dynamic app_device/3.
+
 %!  action_route(+Action, -Device, -Code) is det.
 %
 %   Device executes Action as the low-level Code, by the application's
-%   how_to_execute/3. With no such clause, the embedded device `internal`
-%   executes the action itself.
+%   how_to_execute/3:
+%
+%     - An application that asked for devices in the 2002-2015 way gets
+%       the old environment manager's rule: the first how_to_execute/3
+%       answer whose device is one the application runs (a compound
+%       device such as `clima07(_)` unifying with the one started);
+%       else the `simulator`, when it runs; else the first answer (whose
+%       device is not there: the action fails, as it did).
+%     - Otherwise the first answer (its device named by its name when it
+%       is compound); with no clause, the embedded device `internal`
+%       executes the action itself (our own bare domains).
 action_route(Action, Device, Code) :-
     current_predicate(user:how_to_execute/3),   % no exception per action when absent
-    user:how_to_execute(Action, Device, Code),
-    !.
+    app_device(_, _, legacy),
+    !,
+    (   user:how_to_execute(Action, Wanted, Code0),
+        app_device(Wanted, Name, _)
+    ->  Device = Name, Code = Code0
+    ;   app_device(simulator, Name, _)
+    ->  Device = Name, Code = Action
+    ;   user:how_to_execute(Action, Wanted, Code0)
+    ->  route_name(Wanted, Device), Code = Code0
+    ;   Device = internal, Code = Action
+    ).
+action_route(Action, Device, Code) :-
+    current_predicate(user:how_to_execute/3),
+    user:how_to_execute(Action, Wanted, Code0),
+    !,
+    route_name(Wanted, Device),
+    Code = Code0.
 action_route(Action, internal, Action).
+
+%   The environment manager's name of a device term (unbound: internal).
+route_name(Wanted, Name) :-
+    (   var(Wanted) -> Name = internal
+    ;   atom(Wanted) -> Name = Wanted
+    ;   compound(Wanted) -> functor(Wanted, Name, _)
+    ;   format(atom(Name), "~w", [Wanted])
+    ).
 
 %!  sensing_value(+Action, +Outcome, -Value) is det.
 %
@@ -75,6 +119,7 @@ defined_call(Goal) :-
 %   A clause that raises is reported and skipped: a device that cannot be
 %   started must not keep the others from starting.
 requested_devices(Host, Port, Devices) :-
+    retractall(app_device(_, _, _)),
     (   modern_generation
     ->  modern_devices(Host, Port, Devices)
     ;   legacy_devices(Host, Port, Devices)
@@ -86,9 +131,23 @@ requested_devices(Host, Port, Devices) :-
 %   clause, which starts the device manager process. Fails (after printing
 %   the error) when the clause fails or raises.
 launch_device(Name, Host, Port) :-
-    catch(user:load_device(Name, Host:Port, _Options), Error,
-          ( print_message(error, Error), fail )),
+    clause(user:load_device(Name, Host:Port, _Options), Body),
+    launch_body(Body, Goal),
+    catch(user:Goal, Error, ( print_message(error, Error), fail )),
     !.
+
+%   The clause's body, its process_create/3 going through the legacy
+%   layer (when loaded), which leaves out the terminal the clause opens and
+%   runs a Prolog device manager under indigologd's dev_gen.
+launch_body(Body, Body) :-
+    \+ current_predicate(legacy_devices:create_device_process/3),
+    !.
+launch_body(Var, Var) :- var(Var), !.
+launch_body((A, B), (A1, B1)) :- !, launch_body(A, A1), launch_body(B, B1).
+launch_body((A ; B), (A1 ; B1)) :- !, launch_body(A, A1), launch_body(B, B1).
+launch_body((A -> B), (A1 -> B1)) :- !, launch_body(A, A1), launch_body(B, B1).
+launch_body(process_create(E, A, O), legacy_devices:create_device_process(E, A, O)) :- !.
+launch_body(G, G).
 
 modern_generation :-
     current_predicate(user:load_devices/1),
@@ -108,7 +167,8 @@ modern_devices(Host, Port, Devices) :-
     ;   findall(Name, ( clause(user:load_device(Name, _, _), _), atom(Name) ), Names0),
         list_to_set(Names0, Names)
     ),
-    findall(Device, ( member(Name, Names), modern_device(Name, Host, Port, Device) ), Devices).
+    findall(Device, ( member(Name, Names), modern_device(Name, Host, Port, Device) ), Devices),
+    forall(member(device(Name, _, _), Devices), assertz(app_device(Name, Name, modern))).
 
 %   A standard device name runs indigologd's own device, when the legacy
 %   layer (prolog/legacy/devices.pl) knows the name; else the C++ side
@@ -121,12 +181,16 @@ modern_device(Name, _, _, device(Name, modern, '')).
 
 legacy_devices(Host, Port, Devices) :-
     (   current_predicate(user:load_device/3)
-    ->  findall(device(Name, legacy, Command),
-                ( clause(user:load_device(Name, Command0, Address), Body),
+    ->  findall(Env-device(Name, legacy, Command),
+                ( clause(user:load_device(Env, Command0, Address), Body),
                   Address = [Host, Port],
                   catch(( user:Body, command_text(Command0, Command) ), Error,
-                        ( print_message(error, Error), fail )) ),
-                Devices0),
+                        ( print_message(error, Error), fail )),
+                  route_name(Env, Name) ),
+                Pairs0),
+        list_to_set(Pairs0, Pairs),
+        forall(member(Env-device(Name, _, _), Pairs), assertz(app_device(Env, Name, legacy))),
+        pairs_values(Pairs, Devices0),
         list_to_set(Devices0, Devices)
     ;   Devices = []
     ).

@@ -3,6 +3,9 @@
             standard_device/4,        % +Env, +Host, +Port, -Command
             device_command/2,         % +Command0, -Command
             device_bin_dir/1,         % -Dir
+            device_name/2,            % +Env, -Name
+            prolog_manager_dir/1,     % -Dir
+            create_device_process/3,  % +Exe, +Args, +Options
             em_address/2,             % -Host, -Port
             environment_device/3      % ?Env, -Command, +Address
           ]).
@@ -17,6 +20,21 @@ world of the main file's wumpus_config/5, `elevator` is
 indigolog-elevator. The device's output goes to the daemon's log: no
 terminal is opened (device_command/2 strips the `xterm -e` a main file's
 own command starts with).
+
+The standard devices that need hardware (`rcx`, the Lego RCX; `er1`, the
+ER1 robot) or a service that is not here (`internet`, `messenger(_)`,
+`clima07(_)`, `javaswing`, `javaswings(_)`) are stood in for by
+indigolog-simulator (`stand_in=NAME`): it says the real device is not
+available, prints the actions and answers them, so the application runs
+up to and past its first action. The Wumpus devices run indigolog-wumpus
+with `rules=legacy`, the rules of the old env_wumpus (see
+devices/wumpus/wumpus_world.hpp).
+
+A main file's own command that runs another Prolog device manager
+(`swipl ... -f env_x.pl host=H port=P`, `pl -b env_x.pl -e start`,
+`swipl -t start dev_x.pl --host H --port P`, also from a 2024-25
+load_device/3 clause through process_create/3) runs it unchanged under
+indigologd's own env_gen/dev_gen (devices/prolog/run_manager.pl).
 
 The directory of the executables is the environment variable
 INDIGOLOGD_BIN when set, else the directory of the running daemon.
@@ -48,8 +66,8 @@ device_manager(Env, _Type, Command, [Host, Port]) :-
 %   `null`). Used for 2002-2015 device_manager/4 and for the 2024-25
 %   load_devices/1 names the daemon starts itself.
 standard_device(Env, Host, Port, Command) :-
-    atom(Env),
-    device_executable(Env, Executable, Settings),
+    device_name(Env, Name),
+    device_executable(Name, Executable, Settings),
     device_bin_dir(Dir),
     directory_file_path(Dir, Executable, Path),
     address_args(Host, Port, Address),
@@ -60,11 +78,35 @@ standard_device(Env, Host, Port, Command) :-
 device_executable(simulator, 'indigolog-simulator', []).
 device_executable(elevator, 'indigolog-elevator', []).
 device_executable(virtual_wumpus, 'indigolog-wumpus', Settings) :-
-    wumpus_settings(Settings).
+    wumpus_settings(Settings0),
+    append(Settings0, ['rules=legacy'], Settings).
 device_executable(virtual_wumpus_silent, 'indigolog-wumpus', Settings) :-
-    wumpus_settings(Settings).
+    wumpus_settings(Settings0),
+    append(Settings0, ['rules=legacy', 'quiet=1'], Settings).
 device_executable(wumpus, 'indigolog-wumpus', Settings) :-
     wumpus_settings(Settings).
+device_executable(Name, 'indigolog-simulator', [StandIn, NameArg]) :-
+    stand_in_device(Name),
+    format(atom(StandIn), "stand_in=~w", [Name]),
+    format(atom(NameArg), "name=~w", [Name]).
+
+%   Standard devices of the old systems whose real thing is not here.
+stand_in_device(rcx).
+stand_in_device(er1).
+stand_in_device(internet).
+stand_in_device(messenger).
+stand_in_device(clima07).
+stand_in_device(javaswing).
+stand_in_device(javaswings).
+
+%!  device_name(+Env, -Name) is semidet.
+%
+%   The name the environment manager knows device Env by: Env itself, or
+%   the name of a compound one (`clima07([quiet])` is `clima07`).
+device_name(Env, Name) :-
+    (   atom(Env) -> Name = Env
+    ;   compound(Env) -> functor(Env, Name, _)
+    ).
 
 address_args(Host, Port, []) :-
     (   var(Host) ; var(Port) ; Host == null ; Port == null ),
@@ -162,8 +204,112 @@ device_command(Command0, Command) :-
     ->  kept_arguments(Atom1, Args),
         standard_device(Env, _, _, Base),
         atomic_list_concat([Base|Args], ' ', Command)
+    ;   split_string(Atom1, " \t", " \t", Words0),
+        exclude(==(""), Words0, Words1),
+        maplist(atom_string, Words, Words1),
+        prolog_manager_words(Words, New)
+    ->  maplist(shell_word, New, Quoted),
+        atomic_list_concat(Quoted, ' ', Command)
     ;   Command = Atom1
     ).
+
+%!  prolog_manager_words(+Words, -NewWords) is semidet.
+%
+%   Words run a Prolog system (swipl, pl, eclipse) on a device manager
+%   file; NewWords run that file under indigologd's env_gen/dev_gen,
+%   keeping the manager's own arguments (`key=value`, `--key value`).
+prolog_manager_words([Exe|Rest], [Swipl, Runner, '--', File|Args]) :-
+    file_base_name(Exe, Base),
+    memberchk(Base, [swipl, pl, 'swi-prolog', eclipse, xpce]),
+    manager_arguments(Rest, none, File0, Args),
+    File0 \== none,
+    absolute_file_name(File0, File, [file_type(prolog), access(read), file_errors(fail)]),
+    \+ old_manager(File, _),
+    device_manager_file(File),
+    swipl_executable(Swipl),
+    prolog_manager_dir(Dir),
+    directory_file_path(Dir, 'run_manager.pl', Runner).
+
+manager_arguments([], File, File, []).
+manager_arguments([Flag, Value|Rest], File0, File, Args) :-
+    memberchk(Flag, ['-f', '-b', '-s', '-l']),
+    !,
+    (   File0 == none -> File1 = Value ; File1 = File0 ),
+    manager_arguments(Rest, File1, File, Args).
+manager_arguments([Flag, _|Rest], File0, File, Args) :-
+    memberchk(Flag, ['-t', '-e', '-g']),
+    !,
+    manager_arguments(Rest, File0, File, Args).
+manager_arguments(['--'|Rest], File0, File, Args) :-
+    !,
+    manager_arguments(Rest, File0, File, Args).
+manager_arguments([Word|Rest], File0, File, Args) :-
+    File0 == none,
+    file_name_extension(_, pl, Word),
+    !,
+    manager_arguments(Rest, Word, File, Args).
+manager_arguments([Word|Rest], File0, File, Args) :-
+    (   sub_atom(Word, 0, 1, _, '-'), \+ sub_atom(Word, 0, 2, _, '--')
+    ->  Args = More                       % another option of the old Prolog
+    ;   Args = [Word|More]
+    ),
+    manager_arguments(Rest, File0, File, More).
+
+%   A file written on env_gen (2002-2015) or dev_gen (2024-25): it names
+%   one of them (in its include).
+device_manager_file(File) :-
+    catch(read_file_to_string(File, Text, []), _, fail),
+    (   sub_string(Text, _, _, _, "env_gen")
+    ;   sub_string(Text, _, _, _, "dev_gen")
+    ),
+    !.
+
+swipl_executable(Swipl) :-
+    (   absolute_file_name(path(swipl), Swipl, [access(execute), file_errors(fail)])
+    ->  true
+    ;   Swipl = swipl
+    ).
+
+%!  prolog_manager_dir(-Dir) is det.
+%
+%   devices/prolog/ of indigologd (run_manager.pl, env_gen.pl, dev_gen.pl,
+%   device_lib.pl): $INDIGOLOGD_DEVICES_PROLOG when set, else next to this
+%   file's prolog/ tree.
+prolog_manager_dir(Dir) :-
+    (   getenv('INDIGOLOGD_DEVICES_PROLOG', Dir0), Dir0 \== ''
+    ->  true
+    ;   module_property(legacy_devices, file(Here)),
+        file_directory_name(Here, Legacy),
+        file_directory_name(Legacy, Prolog),
+        file_directory_name(Prolog, Root),
+        directory_file_path(Root, 'devices/prolog', Dir0)
+    ),
+    absolute_file_name(Dir0, Dir).
+
+%!  create_device_process(+Exe, +Args, +Options) is det.
+%
+%   process_create/3 as a 2024-25 load_device/3 clause calls it to start
+%   its device manager: a terminal (`xterm -e`) is left out, and a Prolog
+%   device manager runs under indigologd's dev_gen/env_gen.
+create_device_process(Exe, Args, Options) :-
+    exe_word(Exe, Word),
+    maplist(arg_word, Args, Words0),
+    (   memberchk(Word, [xterm, 'x-terminal-emulator', 'gnome-terminal', konsole]),
+        append(_, ['-e'|Run], Words0), Run = [First|RunArgs]
+    ->  Words1 = [First|RunArgs]
+    ;   Words1 = [Word|Words0]
+    ),
+    (   prolog_manager_words(Words1, [NewExe|NewArgs])
+    ->  true
+    ;   Words1 = [NewExe|NewArgs]
+    ),
+    process_create(path(NewExe), NewArgs, Options).
+
+exe_word(path(E), W) :- !, file_base_name(E, W).
+exe_word(E, W) :- atom(E), !, file_base_name(E, W).
+exe_word(E, W) :- format(atom(W), "~w", [E]).
+
+arg_word(A, W) :- ( atom(A) -> W = A ; format(atom(W), "~w", [A]) ).
 
 text_atom(Text, Atom) :-
     (   is_list(Text)
@@ -203,6 +349,12 @@ old_manager(Command, Env) :-
 old_manager_file('env_sim', simulator).
 old_manager_file('env_wumpus', virtual_wumpus).
 old_manager_file('env_elevator', elevator).
+old_manager_file('env_rcx', rcx).
+old_manager_file('env_er1', er1).
+old_manager_file('env_int', internet).
+old_manager_file('env_mess', messenger).
+old_manager_file('env_clima', clima07).
+old_manager_file('env_java_swing', javaswing).
 
 kept_arguments(Command, Args) :-
     split_string(Command, " \t", " \t", Words),

@@ -229,3 +229,93 @@ TEST(WumpusWorld, RendersTheGrid) {
     EXPECT_NE(grid.find("| W   .g  P   .  |"), std::string::npos) << grid;
     EXPECT_NE(grid.find("|A>   .   P   .  |"), std::string::npos) << grid;
 }
+
+// The rules of the 2002-2015 standard device (Env/env_wumpus.pl), which
+// legacy Wumpus domains were written against (WumpusRules::legacy).
+namespace {
+WumpusWorld legacy_textbook() {
+    return WumpusWorld(WumpusWorld::parse(kTextbook, "textbook"), indigologd::devices::WumpusRules::legacy);
+}
+}  // namespace
+
+TEST(WumpusWorldLegacy, StartsInsideAtTheEntranceWithoutEnter) {
+    WumpusWorld w = legacy_textbook();
+    EXPECT_TRUE(w.inside());
+    EXPECT_EQ(w.agent(), (Square{1, 1}));
+    EXPECT_EQ(w.heading(), Heading::right);
+    EXPECT_EQ(w.execute("senseBreeze"), "0");
+    EXPECT_EQ(w.execute("moveFwd"), "1");  // to (2,1), next to the pit at (3,1)
+    EXPECT_EQ(w.execute("senseBreeze"), "1");
+    EXPECT_EQ(w.execute("smell"), "0");
+}
+
+TEST(WumpusWorldLegacy, WalkingIntoAPitAnswersOneAndKills) {
+    WumpusWorld w = legacy_textbook();
+    EXPECT_EQ(run(w, {"moveFwd", "moveFwd"}), (std::vector<std::string>{"1", "1"}));  // (3,1) is a pit
+    EXPECT_FALSE(w.alive());
+    // Dead: the actions the old device knew fail, the others are ok.
+    EXPECT_EQ(run(w, {"moveFwd", "turn", "smell", "senseBreeze", "senseGold", "pickGold", "shootFwd"}),
+              (std::vector<std::string>(7, "failed")));
+    EXPECT_EQ(w.execute("climb"), "ok");
+    EXPECT_EQ(w.execute("enter"), "ok");
+}
+
+TEST(WumpusWorldLegacy, WalkingOffTheGridKills) {
+    WumpusWorld w = legacy_textbook();
+    EXPECT_EQ(run(w, {"turn", "moveFwd"}), (std::vector<std::string>{"1", "1"}));  // down from (1,1)
+    EXPECT_FALSE(w.alive());
+}
+
+TEST(WumpusWorldLegacy, TheShotScreamsOnceAndTheArrowIsGone) {
+    WumpusWorld w = legacy_textbook();  // the Wumpus at (1,3): face up from (1,1)
+    EXPECT_EQ(run(w, {"turn", "turn", "turn"}), (std::vector<std::string>{"1", "1", "1"}));
+    EXPECT_EQ(w.heading(), Heading::up);
+    EXPECT_EQ(w.execute("smell"), "0");
+    EXPECT_EQ(w.execute("shootFwd"), "1");
+    EXPECT_TRUE(w.take_scream());
+    EXPECT_FALSE(w.take_scream());
+    EXPECT_FALSE(w.wumpus_alive());
+    EXPECT_EQ(w.execute("shootFwd"), "failed");  // one arrow
+    EXPECT_EQ(run(w, {"moveFwd", "moveFwd"}), (std::vector<std::string>{"1", "1"}));  // onto the dead Wumpus
+    EXPECT_TRUE(w.alive());
+}
+
+TEST(WumpusWorldLegacy, AMissIsSilentAndTheSensingShotAnswersZero) {
+    WumpusWorld a = legacy_textbook();
+    EXPECT_EQ(a.execute("shootFwd"), "1");  // right along y=1: no Wumpus
+    EXPECT_FALSE(a.take_scream());
+    WumpusWorld b = legacy_textbook();
+    EXPECT_EQ(b.execute("shoot"), "0");
+    WumpusWorld c = legacy_textbook();
+    EXPECT_EQ(run(c, {"turn", "turn", "turn", "shoot"}), (std::vector<std::string>{"1", "1", "1", "1"}));
+    EXPECT_FALSE(c.take_scream());  // the sensing shot tells by its outcome
+}
+
+TEST(WumpusWorldLegacy, GoldAndUnknownActions) {
+    WumpusWorld w = legacy_textbook();  // gold at (2,3)
+    EXPECT_EQ(w.execute("pickGold"), "1");  // nothing here: still 1
+    EXPECT_EQ(w.gold_carried(), 0);
+    EXPECT_EQ(run(w, {"moveFwd", "turn", "turn", "turn", "moveFwd", "moveFwd", "senseGold", "pickGold", "senseGold"}),
+              (std::vector<std::string>{"1", "1", "1", "1", "1", "1", "1", "1", "0"}));
+    EXPECT_EQ(w.gold_carried(), 1);
+    EXPECT_EQ(w.execute("dance"), "ok");
+}
+
+TEST(WumpusWorldLegacy, RandomWorldsKeepTheOldDevicesRanges) {
+    for (unsigned long seed = 1; seed <= 50; ++seed) {
+        const WorldLayout l = WumpusWorld::generate_legacy(8, 20, 2, seed);
+        EXPECT_EQ(l.size, 8);
+        EXPECT_FALSE(l.wumpus == (Square{1, 1}));
+        EXPECT_LT(l.wumpus.x, 8);
+        EXPECT_LT(l.wumpus.y, 8);
+        ASSERT_EQ(l.golds.size(), 2u);
+        for (const Square& g : l.golds) {
+            EXPECT_LT(g.x, 8);
+            EXPECT_LT(g.y, 8);
+            EXPECT_FALSE(g == l.wumpus);
+            for (const Square& p : l.pits) EXPECT_FALSE(g == p);
+        }
+        for (const Square& p : l.pits) EXPECT_FALSE(p == (Square{1, 1}) || p == l.wumpus);
+    }
+    EXPECT_EQ(WumpusWorld::generate_legacy(8, 20, 1, 7).pits, WumpusWorld::generate_legacy(8, 20, 1, 7).pits);
+}
