@@ -85,6 +85,7 @@ handle_stream(env_manager) :-
     ->  true
     ;   Data = end_of_file
     ),
+    skip_buffered_layout(em_read_stream),   % the space after the full stop
     logging(info(3, gen), "Received data from EM: ~q", [Data]),
     (   Data == end_of_file
     ->  delete_stream_from_pool(em_read_stream)

@@ -234,9 +234,29 @@ receive_data_socket(Name, Data) :-
     ->  true
     ;   Term = end_of_file
     ),
+    skip_buffered_layout(Name),
     (   Term == end_of_file
     ->  Data = [unknown, [system, end_of_file]]
     ;   Data = Term
+    ).
+
+%!  skip_buffered_layout(+Stream) is det.
+%
+%   Reads the layout (the newline, the space) that follows a term's full
+%   stop and is already there. read_term/3 leaves it in the buffer, where
+%   it would make the stream look ready to wait_for_input/3 for ever, so
+%   that the device's other streams would never be served. Never blocks.
+skip_buffered_layout(Stream) :-
+    catch(skip_layout_(Stream), _, true).
+
+skip_layout_(Stream) :-
+    (   wait_for_input([Stream], [_], 0),
+        peek_code(Stream, C),
+        C \== -1,
+        code_type(C, space)
+    ->  get_code(Stream, _),
+        skip_layout_(Stream)
+    ;   true
     ).
 
 close_socket(Name) :-

@@ -95,6 +95,7 @@ main_cycle :-
     ->  order_device_termination
     ;   stream_select(All, block, Ready),
         ready_names(All, Ready, Names),
+        report_message(system(3), ['Streams ready: ', Names]),
         handle_streams(Names)
     ),
     terminate,

@@ -67,7 +67,7 @@ device_manager(Env, _Type, Command, [Host, Port]) :-
 %   load_devices/1 names the daemon starts itself.
 standard_device(Env, Host, Port, Command) :-
     device_name(Env, Name),
-    device_executable(Name, Executable, Settings),
+    once(device_executable(Name, Executable, Settings)),
     device_bin_dir(Dir),
     directory_file_path(Dir, Executable, Path),
     address_args(Host, Port, Address),
@@ -255,12 +255,16 @@ manager_arguments([Word|Rest], File0, File, Args) :-
     ),
     manager_arguments(Rest, File0, File, More).
 
-%   A file written on env_gen (2002-2015) or dev_gen (2024-25): it names
-%   one of them (in its include).
+%   A file written on env_gen (2002-2015) or dev_gen (2024-25): a
+%   directive of it includes one of them.
 device_manager_file(File) :-
     catch(read_file_to_string(File, Text, []), _, fail),
-    (   sub_string(Text, _, _, _, "env_gen")
-    ;   sub_string(Text, _, _, _, "dev_gen")
+    split_string(Text, "\n", " \t\r", Lines),
+    member(Line, Lines),
+    sub_string(Line, 0, 2, _, ":-"),
+    sub_string(Line, _, _, _, "include("),
+    (   sub_string(Line, _, _, _, "env_gen")
+    ;   sub_string(Line, _, _, _, "dev_gen")
     ),
     !.
 
@@ -303,7 +307,8 @@ create_device_process(Exe, Args, Options) :-
     ->  true
     ;   Words1 = [NewExe|NewArgs]
     ),
-    process_create(path(NewExe), NewArgs, Options).
+    (   is_absolute_file_name(NewExe) -> Spec = NewExe ; Spec = path(NewExe) ),
+    process_create(Spec, NewArgs, Options).
 
 exe_word(path(E), W) :- !, file_base_name(E, W).
 exe_word(E, W) :- atom(E), !, file_base_name(E, W).

@@ -16,10 +16,52 @@ test(virtual_wumpus_takes_the_world_of_the_main_file,
      [ setup(assertz(user:wumpus_config(indigolog(default), 8, 10, 1, random))),
        cleanup(retractall(user:wumpus_config(_, _, _, _, _))) ]) :-
     user:device_manager(virtual_wumpus_silent, swi, C, ['127.0.0.1', 9]),
-    assertion(C == '/opt/indigo/bin/indigolog-wumpus host=127.0.0.1 port=9 size=8 ppits=10 nogolds=1 \'idrun=indigolog(default)\' idscenario=random').
+    assertion(C == '/opt/indigo/bin/indigolog-wumpus host=127.0.0.1 port=9 size=8 ppits=10 nogolds=1 \'idrun=indigolog(default)\' idscenario=random rules=legacy quiet=1').
+
+test(virtual_wumpus_plays_the_legacy_rules,
+     [ setup(assertz(user:wumpus_config(indigolog(default), 8, 10, 1, random))),
+       cleanup(retractall(user:wumpus_config(_, _, _, _, _))) ]) :-
+    user:device_manager(virtual_wumpus, swi, C, ['127.0.0.1', 9]),
+    assertion(sub_atom(C, _, _, 0, ' rules=legacy')).
 
 test(unknown_device, [fail]) :-
-    with_output_to(string(_), user:device_manager(rcx, ecl, _, [h, 1])).
+    with_output_to(string(_), user:device_manager(teleporter, ecl, _, [h, 1])).
+
+test(hardware_devices_are_stood_in_for) :-
+    forall(member(Env-Name, [rcx-rcx, er1-er1, internet-internet, javaswing-javaswing,
+                             clima07([quiet, debug(0)])-clima07, messenger([quiet])-messenger,
+                             javaswings(2)-javaswings]),
+           ( user:device_manager(Env, swi, C, [h, 1]),
+             format(atom(Tail), "indigolog-simulator host=h port=1 stand_in=~w name=~w", [Name, Name]),
+             assertion(sub_atom(C, _, _, 0, Tail)) )),
+    user:device_manager(rcx, eclipse, C1, [h, 1]),
+    assertion(C1 == '/opt/indigo/bin/indigolog-simulator host=h port=1 stand_in=rcx name=rcx').
+
+test(old_hardware_manager_command_stood_in_for) :-
+    legacy_devices:device_command('xterm -e eclipse -g 10M host=h port=1 -b /x/Env/env_rcx.pl -e start', C),
+    assertion(C == '/opt/indigo/bin/indigolog-simulator stand_in=rcx name=rcx host=h port=1').
+
+test(prolog_manager_runs_under_our_env_gen) :-
+    legacy_devices:prolog_manager_dir(Dir),
+    directory_file_path(Dir, '../../tests/legacy/devices/gen2002/Env/env_beacon.pl', File0),
+    absolute_file_name(File0, File),
+    format(atom(Cmd0), "xterm -e \"swipl -t start -f ~w host=h port=1 mode=strict\"", [File]),
+    legacy_devices:device_command(Cmd0, C),
+    directory_file_path(Dir, 'run_manager.pl', Runner),
+    format(atom(Tail), " ~w -- ~w host=h port=1 mode=strict", [Runner, File]),
+    assertion(sub_atom(C, _, _, 0, Tail)).
+
+test(prolog_program_that_is_no_manager_unchanged) :-
+    legacy_devices:prolog_manager_dir(Dir),
+    directory_file_path(Dir, '../../tests/unit/em/devices/legacy_device.pl', File0),
+    absolute_file_name(File0, File),
+    format(atom(Cmd0), "swipl ~w host=h port=1", [File]),
+    legacy_devices:device_command(Cmd0, C),
+    assertion(C == Cmd0).
+
+test(device_names) :-
+    legacy_devices:device_name(clima07([quiet]), N1), assertion(N1 == clima07),
+    legacy_devices:device_name(rcx, N2), assertion(N2 == rcx).
 
 test(load_device_of_the_manual,
      [ setup(assertz((user:load_device(Env, Command, Address) :-
