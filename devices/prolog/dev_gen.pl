@@ -18,12 +18,15 @@
       halt_device/0, break_device/0, order_device_termination/0
 
     The EM stream's ends are aliased em_read_stream and em_write_stream;
-    frames are the 2024-25 ones: terms ended by `. ` (PROTOCOL.md §1).
+    frames are the 2024-25 ones: terms ended by `. ` (PROTOCOL.md §1). An
+    EM that writes the 2002-2015 frames ([Sender, [execute, N, T, A]], as
+    indigologd does for a device given with --device) is answered in
+    those frames.
 */
 
 :- use_module(library(streampool)).
 
-:- dynamic terminate/0, listen_to/3, env_manager/2.
+:- dynamic terminate/0, listen_to/3, env_manager/2, dev_gen_framing/1.
 :- dynamic handle_stream/1, handle_data/2.
 :- discontiguous handle_stream/1, handle_data/2, execute/3.
 
@@ -93,6 +96,17 @@ handle_stream(env_manager) :-
     ),
     handle_data(env_manager, Data).
 
+handle_data(env_manager, [_Sender, Data]) :-
+    is_list(Data),
+    !,
+    retractall(dev_gen_framing(_)),
+    assertz(dev_gen_framing(legacy)),
+    (   Data = [execute, N, _Type, Action]
+    ->  handle_data(env_manager, execute(N, Action))
+    ;   Data = [terminate]
+    ->  handle_data(env_manager, terminate)
+    ;   handle_data(env_manager, Data)
+    ).
 handle_data(env_manager, Data) :-
     memberchk(Data, [terminate, finish, end_of_file]),
     !,
@@ -113,8 +127,14 @@ handle_data(env_manager, Data) :-
 
 report_exog(A) :-
     logging(exogaction, "Exogenous action occurred: ~q", [A]),
-    send_term(em_write_stream, exog_action(A)).
+    (   dev_gen_framing(legacy)
+    ->  send_data_socket(em_write_stream, [exog_action, A])
+    ;   send_term(em_write_stream, exog_action(A))
+    ).
 
 report_sensing(A, N, SR) :-
     logging(sensing, "Sending sensing of action ~w to EM: ~q", [N, [A, SR]]),
-    send_term(em_write_stream, sensing(A, N, SR)).
+    (   dev_gen_framing(legacy)
+    ->  send_data_socket(em_write_stream, [sensing, N, SR])
+    ;   send_term(em_write_stream, sensing(A, N, SR))
+    ).

@@ -183,6 +183,20 @@ main_dir(Dir) :-
     (   sub_atom(D1, _, 1, 0, '/') -> Dir = D1 ; atom_concat(D1, '/', Dir) ).
 root_indigolog(Dir) :- main_dir(Dir).
 
+%!  dir(+Name, -File) is semidet.
+%
+%   The files of the 2024-25 tree config.pl named, under the root of the
+%   tree the manager lives in: its device managers and exogenous-event
+%   windows.
+dir(Name, File) :-
+    dir_file(Name, Rel),
+    main_dir(Root),
+    atom_concat(Root, Rel, File).
+
+dir_file(dev_simulator, 'devices/dev_sim.pl').
+dir_file(exog_tcltk_, 'devices/exog.tcl').
+dir_file(exog_python_tcltk_, 'devices/exog_tk.py').
+
 flush(S) :- flush_output(S).
 
 %%  Sockets, ECLiPSe style: stream names are atoms
