@@ -23,4 +23,15 @@ case "$order" in *"look(3) heat look(4)"*) ;; *) fail "heat not right after look
 grep -q '"kind":"exog","term":"heat","source":"beacon"' "$trace" || fail "heat not from the beacon"
 grep -q '"kind":"end".*"status":"final"' "$trace" || fail "no final end"
 grep -q 'Beacon closing' "$E2E_TMP/log" "$E2E_TMP/out" || fail "finalize_interfaces/0 did not run"
+
+# The same manager given with --device: the EM writes it 2002-2015 frames
+# (host=H port=P on its command line), and dev_gen answers in those frames.
+trace2="$E2E_TMP/trace2.jsonl"
+timeout 60 "$INDIGOLOGD" main.pl --controller 4 --trace "$trace2" \
+  --device "beacon=swipl $SOURCE_DIR/devices/prolog/run_manager.pl -- ../../devices/dev_beacon.pl" </dev/null \
+  >"$E2E_TMP/out2" 2>"$E2E_TMP/log2" || fail "--device: exit $? (log: $(tail -20 "$E2E_TMP/log2"))"
+grep -q '"term":"look(5)","device":"beacon","n":[0-9]*,"outcome":"on"' "$trace2" \
+  || fail "--device: look(5) not answered on ($(tail -5 "$E2E_TMP/log2"))"
+grep -q '"kind":"exog","term":"heat","source":"beacon"' "$trace2" || fail "--device: heat missing"
+grep -q '"kind":"end".*"status":"final"' "$trace2" || fail "--device: no final end"
 pass "2024-25 dev_gen device manager runs unchanged"
