@@ -10,6 +10,10 @@
 %  Executing look(3) also throws the exogenous event `heat`, reported
 %  before the outcome. At start it runs a small child process whose output
 %  (one term, `cold.`) is an exogenous event read from a stream of its own.
+%  The outcome of look(6) waits for that event: when `cold` has not come by
+%  then, execute/4 answers null (outcome not known yet) and the handler of
+%  the feeder stream reports it after `cold` (so the run cannot end before
+%  the main cycle has served the feeder).
 %  Opening the door on floor 5 answers failed (execute/4 fails).
 %%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%
 :- include(env_gen).                 % the core of the device manager
@@ -27,7 +31,7 @@ initializeInterfaces(L) :-
         report_message(system(1), ['Beacon arguments: ', L]),
         (member([mode, SMode], L) -> string_to_atom(SMode, Mode) ; Mode = plain),
         report_message(system(1), ['Beacon mode: ', Mode]),
-        exec_group('echo "cold."', [null, feeder, null], P),
+        exec_group('sleep 0.5; echo "cold."', [null, feeder, null], P),
         assert(feeder_proc(P)),
         assert(listen_to(stream, feeder, feeder)).
 
@@ -35,16 +39,21 @@ finalizeInterfaces(_) :-
         report_message(system(1), 'Beacon closing'),
         (retract(feeder_proc(P)) -> proc_kill(P) ; true).
 
-:- dynamic feeder_proc/1.
+:- dynamic feeder_proc/1, got_cold/0, pending_look/2.
 
 handle_stream(feeder) :-
         read(feeder, A),
         (A = end_of_file ->
              retract(listen_to(stream, feeder, feeder))
         ;
-             report_exog_event(A, ['Exogenous action *', A, '* from the feeder'])
+             report_exog_event(A, ['Exogenous action *', A, '* from the feeder']),
+             assert(got_cold),
+             (retract(pending_look(Action, N)) -> report_sensing(Action, N, off, _) ; true)
         ).
 
+execute(look(6), sensing, N, S) :- \+ got_cold, !,
+        assert(pending_look(look(6), N)),
+        S = null.
 execute(look(N), sensing, _, S) :- !,
         (N = 3 -> report_exog_event(heat, _) ; true),
         (member(N, [2, 5]) -> S = on ; S = off),
