@@ -177,7 +177,8 @@ report_sensing(A, N, S, Message) :-
 %   actionState(N, State, Sensing, ExogEvents) of action number N:
 %   `orderExecution` starts the record; later calls change what is bound
 %   (LExog is added to the events).
-change_action_state(_, N, orderExecution, _, _) :-
+change_action_state(_, N, State, _, _) :-
+    State == orderExecution,
     !,
     retractall(actionState(N, _, _, _)),
     assertz(actionState(N, orderExecution, null, [])).
