@@ -17,6 +17,7 @@
 #include <fstream>
 #include <iostream>
 #include <mutex>
+#include <random>
 
 #include "indigolog_device/device_client.hpp"
 #include "wumpus_world.hpp"
@@ -29,16 +30,23 @@ const char* const kUsage =
     "usage: indigolog-wumpus host=H port=P [size=8] [ppits=10] [nogolds=1] [seed=1]\n"
     "                        [world=FILE] [quiet=1] [result=FILE] [name=wumpus] [--json]\n"
     "                        [rules=own|legacy]\n"
+    "  rules=legacy without seed=N draws a new random world every run (its seed is printed)\n"
     "  world=FILE plays the fixed world of FILE (lines `size N`, `wumpus X Y`,\n"
     "  `pit X Y`, `gold X Y`) instead of a random world from size/ppits/nogolds/seed\n";
 
 WorldLayout chosen_world(const DeviceOptions& o) {
     const std::string file = o.setting("world");
     if (!file.empty()) return WumpusWorld::load(file);
-    if (o.setting("rules") == "legacy")
+    if (o.setting("rules") == "legacy") {
+        // The old device drew a new world every run: without seed=N so do
+        // we (the seed is in the world's id, printed at the start and in
+        // the result line, so that a run can be played again).
+        const std::string seed = o.setting("seed");
+        const unsigned long s = seed.empty() ? static_cast<unsigned long>(std::random_device{}() % 1000000) + 1
+                                             : std::stoul(seed);
         return WumpusWorld::generate_legacy(std::stoi(o.setting("size", "8")), std::stoi(o.setting("ppits", "10")),
-                                            std::stoi(o.setting("nogolds", "1")),
-                                            std::stoul(o.setting("seed", "1")));
+                                            std::stoi(o.setting("nogolds", "1")), s);
+    }
     return WumpusWorld::generate(std::stoi(o.setting("size", "8")), std::stoi(o.setting("ppits", "10")),
                                  std::stoi(o.setting("nogolds", "1")), std::stoul(o.setting("seed", "1")));
 }
@@ -108,6 +116,7 @@ int main(int argc, char** argv) {
         return 1;
     }
     if (!quiet) std::cerr << client.name() << ": connected; world " << world.layout().id << "\n" << world.render();
+    else if (rules == WumpusRules::legacy) std::cerr << client.name() << ": world " << world.layout().id << std::endl;
     const int rc = client.run();
     {
         std::lock_guard<std::mutex> lock(mutex);
