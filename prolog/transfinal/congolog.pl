@@ -11,6 +11,7 @@ construct(rrobin(_)).
 construct(interrupt(_, _)).
 construct(interrupt(_, _, _)).
 construct(prioritized_interrupts(_)).
+construct(prioritized_interrupts_simple(_)).
 construct(gexec(_, _)).
 construct(gexec_run(_, _)).
 construct(goal(_, _, _, _)).
@@ -104,12 +105,34 @@ final_c(prioritized_interrupts(L), H) :-
     interrupts_program(L, E),
     final(E, H).
 
+% prioritized_interrupts_simple(L): the program's interrupts only, no
+% system ones.
+trans_c(prioritized_interrupts_simple(L), H, E1, H1) :-
+    must_be(list, L),
+    foldr_pconc(L, E),
+    trans(E, H, E1, H1).
+final_c(prioritized_interrupts_simple(L), H) :-
+    must_be(list, L),
+    foldr_pconc(L, E),
+    final(E, H).
+
 interrupts_program(L, E) :-
     must_be(list, L),
+    interrupts_hook(L, E0),
+    !,
+    E = E0.
+interrupts_program(L, E) :-
     system_interrupts(S),
     findall(I, system_interrupt(I), Extra),
     append([S, Extra, L], All),
     foldr_pconc(All, E).
+
+%!  interrupts_hook(+L, -E) is semidet.
+%
+%   Multifile: E is the whole program prioritized_interrupts(L) stands
+%   for, when an interpreter of its own defines it (the vanilla
+%   interpreters: `[start_interrupts, ...]`, given by prolog/legacy/).
+:- multifile interrupts_hook/2.
 
 %!  system_interrupt(-Interrupt) is nondet.
 %

@@ -54,3 +54,26 @@ trans_c(pause_exec, H, [], [pause_exec|H]).
 trans_c(reset_exec, H, [], [reset_exec|H]).
 trans_c(debug_exec, H, [], [debug_exec|H]).
 trans_c(start_exec, H, [], [start_exec|H]).
+
+construct(gexec2(_, _)).
+construct(exogint(_, _)).
+
+% gexec2(C,E): the 2002-2015 name of gexec's running form: E steps while
+% C holds and ends as soon as C is known false.
+trans_c(gexec2(C, E), H, gexec2(C, E1), H1) :-
+    holds(C, H),
+    trans(E, H, E1, H1).
+final_c(gexec2(C, E), H) :-
+    (   holds(neg(C), H)
+    ->  true
+    ;   final(E, H)
+    ).
+
+% exogint(E,C): E, whose step computation an exogenous action may cut
+% short. The cycle already leaves a step the moment an exogenous event
+% arrives and starts it again with the event in the history, so C (when
+% to let the event interrupt) needs no test of its own here.
+trans_c(exogint(E, C), H, exogint(E1, C), H1) :-
+    trans(E, H, E1, H1).
+final_c(exogint(E, _), H) :-
+    final(E, H).

@@ -16,13 +16,17 @@ alternatives it prescribes (online execution commits to the first step).
 The constructs are grouped by family, one file each: golog.pl (sequence,
 tests, choice, conditionals, loops, pi, procedures, primitive actions),
 congolog.pl (concurrency, interrupts, gexec, goal, atomic, sync),
-search.pl (search, searchn, commit) and extensions.pl (time, sim, wait,
-abort, system actions).
+search.pl (search, searchn, commit), conditional.pl (searchc, branch:
+conditional plans) and extensions.pl (time, sim, wait, abort, system
+actions, exogint, gexec2).
 
 Every condition is evaluated by the projector (eval/3). The domain is read
 from module `user`. A term that is no construct is a procedure call when
 the domain has proc/2 for it (the first matching clause), else a primitive
-action.
+action. A term that is none of these (no construct, no proc/2 clause and no
+prim_action/1 or exog_action/1 clause for its name and arity) raises
+`error(existence_error(program, Term), _)`: a misspelt construct or action
+stops the run with its name instead of failing a branch silently.
 */
 
 :- use_module(library(lists)).
@@ -39,6 +43,7 @@ action.
 :- include(congolog).
 :- include(search).
 :- include(extensions).
+:- include(conditional).
 
 %!  trans(+E, +H, -E1, -H1) is nondet.
 %
@@ -58,8 +63,11 @@ trans(E, H, E1, H1) :-
     trans(Body, H, E1, H1).
 trans(A, H, [], [A1|H]) :-
     action_args(A, A1, H),
-    primitive_action(A1),
-    possible(A1, H).
+    (   primitive_action(A1)
+    *-> possible(A1, H)
+    ;   known_action(A),
+        fail
+    ).
 
 %!  final(+E, +H) is semidet.
 %
@@ -76,6 +84,47 @@ final(E, H) :-
     proc_body(E, Body),
     !,
     final(Body, H).
+final(A, _) :-
+    known_action(A),
+    fail.
+
+%   known_action(+A): A may be an action of the domain (some prim_action/1
+%   or exog_action/1 clause is about its name and arity; whether A itself
+%   is one is decided later, by value); otherwise A is no program at all.
+%   Asking the declarations with A's most general form also sees through
+%   catch-all clauses (`prim_action(A) :- exog_action(A).`); an error there
+%   (a body that needs its argument bound) counts as "maybe". Names found
+%   are remembered: final/2 asks this of every action it meets.
+known_action(A) :-
+    (   builtin_action(A)
+    ->  true
+    ;   callable(A),
+        functor(A, Name, Arity),
+        (   known_functor(Name, Arity)
+        ->  true
+        ;   functor(General, Name, Arity),
+            (   declares(prim_action, General)
+            ->  true
+            ;   declares(exog_action, General)
+            )
+        ->  assertz(known_functor(Name, Arity))
+        )
+    ->  true
+    ;   unknown_program(A)
+    ).
+
+:- dynamic known_functor/2.
+
+declares(Declaration, General) :-
+    current_predicate(user:Declaration/1),
+    Head =.. [Declaration, General],
+    catch(once(user:Head), _, true).
+
+unknown_program(A) :-
+    (   callable(A)
+    ->  existence_error(program, A)
+    ;   type_error(program, A)
+    ).
 
 % construct(?Pattern): one fact per construct, indexed on the term.
 is_construct(E) :-

@@ -37,7 +37,9 @@ test(action, [true(E1-H1 == []-[a])]) :- first_step(a, [], E1, H1).
 test(impossible, [fail]) :- initializeDB, trans(blocked, [], _, _).
 test(poss_condition, [fail]) :- initializeDB, trans(dec, [], _, _).
 test(poss_after_effect, [true(H == [dec, inc])]) :- first_step(dec, [inc], _, H).
-test(not_an_action, [fail]) :- initializeDB, trans(no_such_thing, [], _, _).
+% No action and no program: an error naming it (test_unknown.pl has more).
+test(not_an_action, [error(existence_error(program, no_such_thing))]) :-
+    initializeDB, trans(no_such_thing, [], _, _).
 test(calc_arg, [true(H == [go(shop)])]) :- first_step(go(target), [], _, H).
 test(set_unset, [true(H == [unset(door_open), set(door_open)])]) :-
     offline([set(door_open), ?(door_open), unset(door_open), ?(neg(door_open))], A),
