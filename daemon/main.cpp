@@ -212,6 +212,21 @@ int application_em_port() {
     return 0;
 }
 
+// A legacy main file may choose its controller in Prolog (main/0 reading
+// it from the terminal, an entry predicate such as CLIMA's golog1): that
+// logic runs with the --controller text as its answer, after loading and
+// before the devices start, since it may decide which devices run.
+void run_controller_entry(const std::string& controller) {
+    prolog::Frame frame;
+    const prolog::Predicate choose("legacy_entry", "choose_controller", 1);
+    term_t args = PL_new_term_refs(1);
+    try {
+        if (PL_put_atom_chars(args, controller.c_str())) choose.call(args);
+    } catch (const prolog::PrologError& error) {
+        log::warn("load") << "the application's entry for --controller " << controller << ": " << error.what();
+    }
+}
+
 // SIGINT and SIGTERM are taken by one thread with sigwait (blocked everywhere
 // else, before any thread starts), which asks the cycle to stop cleanly.
 std::atomic<cycle::Cycle*> g_running_cycle{nullptr};
@@ -249,6 +264,7 @@ int run(const Options& options, const char* argv0) {
         prolog::Runtime::initialize(argv0);
         if (!options.projector.empty()) call_projector("set_projector", options.projector);
         prolog::Runtime::load_user_files(options.files);
+        if (!options.cycle.controller.empty()) run_controller_entry(options.cycle.controller);
         if (!options.roll.empty()) call_projector("set_roll_policy", roll_policy_term(options.roll));
     } catch (const prolog::PrologError& error) {
         log::error("load") << error.what();

@@ -1,7 +1,9 @@
 #include "cycle/cycle.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "log/log.hpp"
 #include "prolog/frame.hpp"
@@ -241,7 +243,8 @@ bool Cycle::act(term_t next_program, term_t next_history) {
         start_main_program(false);  // reset restarts proc(main, _), as the manual says
         return true;
     }
-    if (is("stop_interrupts", 0) || call_with(system_action_, action)) {
+    if ((is("stop_interrupts", 0) || call_with(system_action_, action)) &&
+        !call_with(application_action_, action)) {
         std::string text = text_of(action);
         trace_.system(text);
         note_action(text);
@@ -313,6 +316,7 @@ void Cycle::execute_domain_action(term_t action, term_t history_with_action, ter
                            << result.device << "]";
         trace_.action(order.action, result.device, result.number, std::nullopt);
         prolog::put(next_history, history_with_action);
+        pause_after_action();
         return;
     }
     term_t translate = PL_new_term_refs(3);
@@ -330,6 +334,33 @@ void Cycle::execute_domain_action(term_t action, term_t history_with_action, ter
     if (!handle_sensing_.call(sensed))
         throw PrologError("handle_sensing/4 failed for " + order.action + " = " + reading);
     prolog::put(next_history, sensed + 3);
+    pause_after_action();
+}
+
+void Cycle::pause_after_action() {
+    if (!wait_step_available_) return;
+    double seconds = 0;
+    try {
+        term_t args = PL_new_term_refs(1);
+        if (!wait_step_.call(args) || !PL_get_float(args, &seconds)) return;
+    } catch (const PrologError& error) {
+        // No legacy layer loaded (or a broken option): no pauses, said once.
+        log::debug("cycle") << "no wait_step option: " << error.what();
+        wait_step_available_ = false;
+        return;
+    }
+    if (seconds <= 0) return;
+    log::debug("cycle") << "wait_step: pausing " << seconds << " s";
+    // In slices, so that a stop request is not kept waiting.
+    using Clock = std::chrono::steady_clock;
+    const Clock::time_point deadline =
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+    const Clock::duration slice = std::chrono::milliseconds(50);
+    while (!stop_requested()) {
+        const Clock::time_point now = Clock::now();
+        if (now >= deadline) break;
+        std::this_thread::sleep_for(std::min(slice, deadline - now));
+    }
 }
 
 void Cycle::note_interrupt() {

@@ -62,6 +62,9 @@ private:
     void note_interrupt();
     void record_interrupt(const em::ExogEvent& cause, const std::string& text);
     void wait_for_exogenous_event();
+    // The legacy option wait_step (seconds to pause after each executed
+    // domain action, set_option(wait_step, N)), read after every action.
+    void pause_after_action();
     void hold_while_paused();
     void snapshot(term_t history);
     void drop_from_history(term_t history, const char* request, term_t out);
@@ -97,6 +100,11 @@ private:
     const prolog::Predicate handle_sensing_{"projector", "handle_sensing", 4};
     const prolog::Predicate sensing_{"projector", "sensing", 2};
     const prolog::Predicate system_action_{"projector", "system_action", 1};
+    // A system action's name the application declares as its own action
+    // (the vanilla interpreters' stop_interrupts): executed, not handled.
+    const prolog::Predicate application_action_{"transfinal", "application_action", 1};
+    const prolog::Predicate wait_step_{"legacy_entry", "wait_step", 1};
+    bool wait_step_available_ = true;
     const prolog::Predicate debug_snapshot_{"projector", "debug_snapshot", 2};
     const prolog::Predicate main_program_{"indigologd", "main_program", 3};
     const prolog::Predicate history_without_{"indigologd", "history_without", 3};

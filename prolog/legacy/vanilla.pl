@@ -6,8 +6,9 @@
 
 Files written for `Interpreters/indigolog-vanilla_swi` execute actions
 themselves: they define execute(A, Sr) (Sr is the sensing outcome, the
-value of the sensed fluent) and exog_occurs(L) (the exogenous actions that
-occurred since it was last asked). The daemon runs them as a device named
+value of the sensed fluent) and exog_occurs(A) (an exogenous action, asked
+before every step). They talked to the terminal: the device reads the
+daemon's standard input. The daemon runs them as a device named
 `vanilla`: vanilla_device.pl is a device manager process that loads the
 same application and answers the environment manager with the file's own
 execute/2, reporting what exog_occurs/1 gives after every action and
@@ -49,5 +50,32 @@ vanilla_device_command(Host, Port, Command) :-
     module_property(legacy_vanilla, file(Here)),
     file_directory_name(Here, Dir),
     directory_file_path(Dir, 'vanilla_device.pl', Device),
-    format(atom(Command), "'~w' '~w' host=~w port=~w 'app=~w'",
-           [Swipl, Device, Host, Port, File]).
+    terminal_input(Redirect),
+    format(atom(Command), "'~w' '~w' host=~w port=~w 'app=~w'~w",
+           [Swipl, Device, Host, Port, File, Redirect]).
+
+%   The vanilla interpreter talked to the terminal: the device reads the
+%   daemon's own standard input (devices otherwise get none), reopened
+%   through /proc, when there is one.
+terminal_input(Redirect) :-
+    current_prolog_flag(pid, Pid),
+    format(atom(Fd0), "/proc/~w/fd/0", [Pid]),
+    (   catch(access_file(Fd0, read), _, fail)
+    ->  format(atom(Redirect), " <'~w'", [Fd0])
+    ;   Redirect = ''
+    ).
+
+:- multifile transfinal:interrupts_hook/2.
+
+% The vanilla interpreters' prioritized_interrupts/1: start_interrupts,
+% then the program's interrupts, highest priority first, then
+% stop_interrupts; both are primitive actions of the application
+% (system/vanilla.pl declares them), executed by its execute/2. There are
+% no system interrupts.
+transfinal:interrupts_hook(L, [start_interrupts, E]) :-
+    legacy_loader:component_loaded(vanilla),
+    foldr_pconc(L, E).
+
+foldr_pconc([], stop_interrupts).
+foldr_pconc([I|Is], pconc(I, E)) :-
+    foldr_pconc(Is, E).

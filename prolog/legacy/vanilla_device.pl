@@ -7,13 +7,22 @@
     it loads indigologd's Prolog and FILE into user, connects to the
     environment manager at H:P, and answers each [_, [execute, N, T, A]]
     with [vanilla, [sensing, N, Sr]] where execute(A, Sr) (`ok` when Sr is
-    left unbound; `failed` when execute/2 fails or raises). The exogenous
-    actions exog_occurs(A) gives (one per call, for as long as it
-    succeeds) are reported after every action, before its outcome (so they
-    enter the history before the next step, as in the vanilla cycle), and
-    every half second while no action is asked for. ask_execute/2 and
-    ask_exog_occurs/1, which vanilla files delegate to, read standard
-    input as the vanilla interpreter did.
+    left unbound; `failed` when execute/2 fails or raises).
+
+    Exogenous actions are asked as the vanilla cycle asked them: once
+    before the first step and once before every step that follows an
+    action (after execute/2, before its outcome is sent, so that they
+    enter the history before the next step), calling exog_occurs(A) again
+    for as long as A is an exogenous action of the application
+    (exog_action/1); the first answer that is none (a failure, `nil`,
+    `true`, end of file, any other term) ends the asking. Nothing is asked
+    while no action is: exog_occurs/1 may block on the terminal, as it did.
+
+    ask_execute/2 and ask_exog_occurs/1, which vanilla files delegate to,
+    talk to the terminal as the vanilla interpreters did: each action is
+    written on a line; a sensing action's outcome is read (`end_of_file`
+    at the end of the input, as read/1 gives it); an exogenous action is
+    read after the prompt (`help` lists them).
 */
 :- module(vanilla_device, []).
 :- use_module(library(socket)).
@@ -49,37 +58,43 @@ load_application(File) :-
 
 %   The vanilla interpreter's own execute/2 and exog_occurs/1, which files
 %   delegate to, unless the file defines them.
-offer(PI) :-
-    (   current_predicate(user:PI)
+offer(Name/Arity) :-
+    (   current_predicate(user:Name/Arity)
     ->  true
-    ;   user:import(vanilla_device:PI)
+    ;   functor(Head, Name, Arity),
+        assertz((user:Head :- vanilla_device:Head))
     ).
 
 %!  ask_execute(+A, -Sr) is det.
 %
-%   Prints A; for a sensing action reads its outcome, a term, from
-%   standard input (`failed` at its end). Non-sensing actions give 0.
+%   Writes A; for a sensing action reads its outcome, a term, from
+%   standard input (`end_of_file` at its end). Non-sensing actions leave
+%   Sr unbound.
 :- public ask_execute/2, ask_exog_occurs/1.
 ask_execute(A, Sr) :-
-    format("Executing action: ~q~n", [A]),
     (   catch(user:senses(A, _), _, fail)
-    ->  format("~q: ", [A]),
+    ->  format("~w:", [A]),
         flush_output,
-        read(Sr0),
-        (   Sr0 == end_of_file -> Sr = failed ; Sr = Sr0 )
-    ;   Sr = 0
+        read(Sr)
+    ;   format("~w~n", [A]),
+        flush_output
     ).
 
-%!  ask_exog_occurs(-A) is semidet.
+%!  ask_exog_occurs(-A) is det.
 %
-%   A is an exogenous action typed on standard input; fails when none
-%   (`nil`, or no input).
+%   A is the term typed on standard input after the prompt (`nil` or
+%   `true` for none, `end_of_file` at the end of the input); `help` lists
+%   the exogenous actions and asks again.
 ask_exog_occurs(A) :-
-    wait_for_input([user_input], [_], 0),
+    format("Exogenous input:"),
+    flush_output,
     read(A0),
-    A0 \== end_of_file,
-    A0 \== nil,
-    A = A0.
+    (   A0 == help
+    ->  findall(E, catch(user:exog_action(E), _, fail), Es),
+        format("Available exogenous actions: ~w~n", [Es]),
+        ask_exog_occurs(A)
+    ;   A = A0
+    ).
 
 :- dynamic here/1.
 :- prolog_load_context(directory, Dir), assertz(here(Dir)).
@@ -90,12 +105,8 @@ daemon_prolog(File) :-
     directory_file_path(Prolog, 'indigologd.pl', File).
 
 serve(Stream) :-
-    (   wait_for_input([Stream], [_], 0.5)
-    ->  read_term(Stream, Message, []),
-        handle(Message, Stream)
-    ;   report_exogenous(Stream),
-        serve(Stream)
-    ).
+    read_term(Stream, Message, []),
+    handle(Message, Stream).
 
 handle(end_of_file, _) :- !, halt(1).
 handle([_, [terminate]], Stream) :- !, close(Stream), halt(0).
@@ -114,20 +125,34 @@ outcome(Action, Outcome) :-
     (   var(Sr) -> Outcome = ok ; Outcome = Sr ).
 outcome(_, failed).
 
-%   The vanilla cycle asked exog_occurs(A) before every step, adding A
-%   to the history for as long as it succeeded.
+%   The vanilla cycle asked exog_occurs(A) before every step, adding A to
+%   the history and asking again for as long as A was an exogenous action.
 report_exogenous(Stream) :-
     report_exogenous(Stream, 1000).
 
 report_exogenous(Stream, Left) :-
     (   Left > 0,
-        catch(user:exog_occurs(A), Error, (print_message(error, Error), fail)),
-        A \== nil
+        catch(once(user:exog_occurs(A)), Error, (print_message(error, Error), fail)),
+        application_exog(A)
     ->  send(Stream, [vanilla, [exog_action, A]]),
         Left1 is Left - 1,
         report_exogenous(Stream, Left1)
     ;   true
     ).
+
+%   An exogenous action the application declares (the daemon's own system
+%   requests were no exogenous actions of the vanilla interpreter).
+application_exog(A) :-
+    callable(A),
+    catch(user:exog_action(A), _, fail),
+    \+ only_system_exog(A),
+    !.
+
+only_system_exog(A) :-
+    catch(legacy_entry:system_exog_action(A), _, fail),
+    \+ ( catch(clause(user:exog_action(A), Body), _, fail),
+          Body \= legacy_entry:system_exog_action(_),
+          catch(user:Body, _, fail) ).
 
 send(Stream, Term) :-
     write_term(Stream, Term, [quoted(true)]),

@@ -7,7 +7,8 @@
             tfinal/2,                 % +E, +H
             do/3,                     % +E, +H, -H1
             holds/2,                  % +Cond, +H
-            subv/4                    % +Name, +X, +T, -T1
+            subv/4,                   % +Name, +X, +T, -T1
+            application_action/1      % +A
           ]).
 /** <module> The IndiGolog transition system
 
@@ -162,6 +163,19 @@ possible(A, H) :-
     current_predicate(user:poss/2),
     user:poss(A, C),
     holds(C, H).
+
+%!  application_action(+A) is semidet.
+%
+%   A has the name of one of the cycle's system actions but the
+%   application declares it as its own primitive action (a
+%   `prim_action(A)` fact): the vanilla interpreters' stop_interrupts,
+%   which their applications execute with their own execute/2. The
+%   cycle then executes A like any domain action.
+application_action(A) :-
+    atom(A),
+    current_predicate(user:prim_action/1),
+    catch(clause(user:prim_action(A), true), _, fail),
+    !.
 
 %!  holds(+Cond, +H) is nondet.
 %

@@ -11,6 +11,11 @@
     causes/4, settles/5, rejects/5, senses/1, senses/2, senses/5, proc/2.
 exog_action(A) :- legacy_entry:system_exog_action(A).
 
+prim_action(start_interrupts).
+prim_action(stop_interrupts).
+poss(start_interrupts, true).
+poss(stop_interrupts, true).
+
 load_device(vanilla, Command, [Host, Port]) :-
     legacy_vanilla:vanilla_device_command(Host, Port, Command).
 

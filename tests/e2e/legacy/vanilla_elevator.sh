@@ -25,5 +25,6 @@ trace="$E2E_TMP/ask.jsonl"
 timeout 30 "$INDIGOLOGD" tests/legacy/gen2002/Examples/ElevatorVanillaAsk/elevator.pl \
   --trace "$trace" <&3 >"$E2E_TMP/ask.out" 2>"$E2E_TMP/ask.log" || fail "ask: exit $? (log: $(cat "$E2E_TMP/ask.log"))"
 expect_eq "ask actions" "up off(3) up off(4) down down down open" "$(trace_terms action "$trace")"
-grep -q 'Executing action: off(4)' "$E2E_TMP/ask.out" "$E2E_TMP/ask.log" || fail "ask_execute/2 did not run"
+# the interpreter's own ask_execute/2 writes each action on a line, as it did
+grep -qx 'off(4)' "$E2E_TMP/ask.out" "$E2E_TMP/ask.log" || fail "ask_execute/2 did not run"
 pass "vanilla elevator"
