@@ -10,7 +10,8 @@
     left unbound; `failed` when execute/2 fails or raises).
 
     Exogenous actions are asked as the vanilla cycle asked them: once
-    before the first step and once before every step that follows an
+    before the first step (before connecting; sent as soon as connected)
+    and once before every step that follows an
     action (after execute/2, before its outcome is sent, so that they
     enter the history before the next step), calling exog_occurs(A) again
     for as long as A is an exogenous action of the application
@@ -36,8 +37,11 @@ main :-
     argument(Argv, app, File),
     atom_number(PortText, Port),
     load_application(File),
+    % Asked before connecting: they are the first thing the daemon hears
+    % from the device, right when it connects, before its first step.
+    exogenous_actions(First),
     tcp_connect(Host:Port, Stream, []),
-    report_exogenous(Stream),
+    forall(member(A, First), send_exog(Stream, A)),
     serve(Stream).
 
 argument(Argv, Key, Value) :-
@@ -128,17 +132,24 @@ outcome(_, failed).
 %   The vanilla cycle asked exog_occurs(A) before every step, adding A to
 %   the history and asking again for as long as A was an exogenous action.
 report_exogenous(Stream) :-
-    report_exogenous(Stream, 1000).
+    exogenous_actions(As),
+    forall(member(A, As), send_exog(Stream, A)).
 
-report_exogenous(Stream, Left) :-
+exogenous_actions(As) :-
+    exogenous_actions(1000, As).
+
+exogenous_actions(Left, As) :-
     (   Left > 0,
         catch(once(user:exog_occurs(A)), Error, (print_message(error, Error), fail)),
         application_exog(A)
-    ->  send(Stream, [vanilla, [exog_action, A]]),
+    ->  As = [A|As1],
         Left1 is Left - 1,
-        report_exogenous(Stream, Left1)
-    ;   true
+        exogenous_actions(Left1, As1)
+    ;   As = []
     ).
+
+send_exog(Stream, A) :-
+    send(Stream, [vanilla, [exog_action, A]]).
 
 %   An exogenous action the application declares (the daemon's own system
 %   requests were no exogenous actions of the vanilla interpreter).

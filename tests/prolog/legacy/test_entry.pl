@@ -94,3 +94,36 @@ test(program_runs_without_requests) :-
     assertion(H == [tick]).
 
 :- end_tests(legacy_entry).
+
+% --controller and a main/0 that reads: run only when no program is named
+% for the answer by the conventions; what it records is the program.
+:- begin_tests(choose_controller, [setup(load_main)]).
+
+test(convention_first, [true(Ran == false)]) :-
+    legacy_entry:choose_controller(count),
+    ( legacy_entry:entry_ran(_) -> Ran = true ; Ran = false ).
+test(main_reads_the_answer, [true(E == control(other))]) :-
+    legacy_entry:choose_controller(other),
+    legacy_entry:entry_ran(other),
+    indigologd:main_program(other, '', E).
+test(unreadable_answer_ignored, [true(Ran == false)]) :-
+    legacy_entry:choose_controller('not a term ('),
+    ( legacy_entry:entry_ran(_) -> Ran = true ; Ran = false ).
+
+:- end_tests(choose_controller).
+
+:- begin_tests(wait_step).
+
+test(unset, [true(S =:= 0)]) :-
+    legacy_tools:set_option(wait_step, 0),
+    legacy_entry:wait_step(S).
+test(seconds, [true(S == 2.0)]) :-
+    legacy_tools:set_option(wait_step, 2),
+    legacy_entry:wait_step(S),
+    legacy_tools:set_option(wait_step, 0).
+test(not_a_number, [true(S =:= 0)]) :-
+    legacy_tools:set_option(wait_step, soon),
+    legacy_entry:wait_step(S),
+    legacy_tools:set_option(wait_step, 0).
+
+:- end_tests(wait_step).
