@@ -23,8 +23,19 @@ and how_to_execute/3 clauses that ask for that device.
 %   File is the outermost file of the application that loaded the vanilla
 %   interpreter: the file the vanilla device loads.
 vanilla_application(File) :-
-    legacy_loader:loaded_by(vanilla, Loader),
-    outermost(Loader, File).
+    vanilla_loader(Loader),
+    outermost(Loader, File),
+    !.
+
+% The file that named the interpreter by path, or that consulted the file
+% standing for it (dir(indigolog_plain, F), consult(F) in 2024-25).
+vanilla_loader(Loader) :-
+    legacy_loader:loaded_by(vanilla, Loader).
+vanilla_loader(Loader) :-
+    legacy_loader:component_file(vanilla, System),
+    source_file_property(System, load_context(_, Loader:_, _)),
+    atom(Loader),
+    exists_file(Loader).
 
 outermost(File, Top) :-
     (   source_file_property(File, load_context(_, Parent:_, _)),
