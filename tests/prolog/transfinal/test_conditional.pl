@@ -36,10 +36,20 @@ test(branch_nested, [true(E1 == [peek, if(door_open, [a], [c])])]) :-
 test(every_branch_needs_a_plan, [fail]) :-
     initializeDB,
     trans(searchc([peek, branch(door_open), ?(door_open), a]), [], _, _).
+% The expected plans of these tests are those the 2002-2015
+% transfinal-search gives on the same domain and programs.
 % ??(C) leaves ?(C) in the plan; simulated exogenous actions stay as sim.
-test(tests_and_sims_kept, [true(E1 == [?(n = 0), sim(bump), a])]) :-
+test(sims_kept, [true(E1 == [sim(bump), a])]) :-
     initializeDB,
-    once(trans(searchc([??(n = 0), sim(bump), ?(n = 10), a]), [], E1, _)).
+    once(trans(searchc([sim(bump), ?(n = 10), a]), [], E1, _)).
+test(tests_kept, [true(E1 == [a, ?(n = 0)])]) :-
+    initializeDB,
+    once(trans(searchc([a, ??(n = 0)]), [], E1, _)).
+% Our extension: the legacy planner had no plan when something followed
+% a ?(C) it had kept (extendCPP/4 knew no ?(C)); here the plan goes on.
+test(tests_then_more, [true(E1 == [?(n = 0), a])]) :-
+    initializeDB,
+    once(trans(searchc([??(n = 0), a]), [], E1, _)).
 test(final, [true]) :- initializeDB, final(searchc([]), []), final(searchc([], m), []).
 test(not_final, [fail]) :- initializeDB, final(searchc(a), []).
 % Outside a plan, branch(P) is a step with no action.
