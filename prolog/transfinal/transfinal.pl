@@ -7,7 +7,8 @@
             tfinal/2,                 % +E, +H
             do/3,                     % +E, +H, -H1
             holds/2,                  % +Cond, +H
-            subv/4                    % +Name, +X, +T, -T1
+            subv/4,                   % +Name, +X, +T, -T1
+            application_action/1      % +A
           ]).
 /** <module> The IndiGolog transition system
 
@@ -16,13 +17,17 @@ alternatives it prescribes (online execution commits to the first step).
 The constructs are grouped by family, one file each: golog.pl (sequence,
 tests, choice, conditionals, loops, pi, procedures, primitive actions),
 congolog.pl (concurrency, interrupts, gexec, goal, atomic, sync),
-search.pl (search, searchn, commit) and extensions.pl (time, sim, wait,
-abort, system actions).
+search.pl (search, searchn, commit), conditional.pl (searchc, branch:
+conditional plans) and extensions.pl (time, sim, wait, abort, system
+actions, exogint, gexec2).
 
 Every condition is evaluated by the projector (eval/3). The domain is read
 from module `user`. A term that is no construct is a procedure call when
 the domain has proc/2 for it (the first matching clause), else a primitive
-action.
+action. A term that is none of these (no construct, no proc/2 clause and no
+prim_action/1 or exog_action/1 clause for its name and arity) raises
+`error(existence_error(program, Term), _)`: a misspelt construct or action
+stops the run with its name instead of failing a branch silently.
 */
 
 :- use_module(library(lists)).
@@ -39,6 +44,7 @@ action.
 :- include(congolog).
 :- include(search).
 :- include(extensions).
+:- include(conditional).
 
 %!  trans(+E, +H, -E1, -H1) is nondet.
 %
@@ -58,8 +64,11 @@ trans(E, H, E1, H1) :-
     trans(Body, H, E1, H1).
 trans(A, H, [], [A1|H]) :-
     action_args(A, A1, H),
-    primitive_action(A1),
-    possible(A1, H).
+    (   primitive_action(A1)
+    *-> possible(A1, H)
+    ;   known_action(A),
+        fail
+    ).
 
 %!  final(+E, +H) is semidet.
 %
@@ -76,6 +85,47 @@ final(E, H) :-
     proc_body(E, Body),
     !,
     final(Body, H).
+final(A, _) :-
+    known_action(A),
+    fail.
+
+%   known_action(+A): A may be an action of the domain (some prim_action/1
+%   or exog_action/1 clause is about its name and arity; whether A itself
+%   is one is decided later, by value); otherwise A is no program at all.
+%   Asking the declarations with A's most general form also sees through
+%   catch-all clauses (`prim_action(A) :- exog_action(A).`); an error there
+%   (a body that needs its argument bound) counts as "maybe". Names found
+%   are remembered: final/2 asks this of every action it meets.
+known_action(A) :-
+    (   builtin_action(A)
+    ->  true
+    ;   callable(A),
+        functor(A, Name, Arity),
+        (   known_functor(Name, Arity)
+        ->  true
+        ;   functor(General, Name, Arity),
+            (   declares(prim_action, General)
+            ->  true
+            ;   declares(exog_action, General)
+            )
+        ->  assertz(known_functor(Name, Arity))
+        )
+    ->  true
+    ;   unknown_program(A)
+    ).
+
+:- dynamic known_functor/2.
+
+declares(Declaration, General) :-
+    current_predicate(user:Declaration/1),
+    Head =.. [Declaration, General],
+    catch(once(user:Head), _, true).
+
+unknown_program(A) :-
+    (   callable(A)
+    ->  existence_error(program, A)
+    ;   type_error(program, A)
+    ).
 
 % construct(?Pattern): one fact per construct, indexed on the term.
 is_construct(E) :-
@@ -113,6 +163,19 @@ possible(A, H) :-
     current_predicate(user:poss/2),
     user:poss(A, C),
     holds(C, H).
+
+%!  application_action(+A) is semidet.
+%
+%   A has the name of one of the cycle's system actions but the
+%   application declares it as its own primitive action (a
+%   `prim_action(A)` fact): the vanilla interpreters' stop_interrupts,
+%   which their applications execute with their own execute/2. The
+%   cycle then executes A like any domain action.
+application_action(A) :-
+    atom(A),
+    current_predicate(user:prim_action/1),
+    catch(clause(user:prim_action(A), true), _, fail),
+    !.
 
 %!  holds(+Cond, +H) is nondet.
 %
