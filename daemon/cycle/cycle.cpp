@@ -48,8 +48,13 @@ RunStatus Cycle::run(const CycleOptions& options) {
     program_ = PL_new_term_ref();
     history_ = PL_new_term_ref();
     PL_put_nil(history_);
-    if (!initialize_db_.call(0)) throw PrologError("the projector's initializeDB/0 failed");
-    start_main_program(true);
+    try {
+        if (!initialize_db_.call(0)) throw PrologError("the projector's initializeDB/0 failed");
+        start_main_program(true);
+    } catch (...) {
+        queue_.close();  // no run: the port takes no event it could not keep
+        throw;
+    }
     log::info("cycle") << "running " << text_of(program_);
 
     RunStatus status = RunStatus::error;
@@ -63,6 +68,7 @@ RunStatus Cycle::run(const CycleOptions& options) {
         log::error("cycle") << "runtime fault: " << error.what();
         status = RunStatus::error;
     }
+    absorb_accepted_at_end();
     log::info("cycle") << "run ended: " << to_string(status) << " after "
                        << history_length_.load() << " actions";
     if (on_finished_) {
@@ -107,6 +113,19 @@ bool Cycle::iterate(RunStatus& status) {
     frame.keep();
     roll_forward(must_roll_);
     absorb_exogenous_events();
+    if (halt_requested_) {
+        log::info("cycle") << "halt requested on the exogenous port: ending the run";
+        status = RunStatus::halted;
+        return false;
+    }
+    if (abort_requested_) {
+        // As abort_exec: the program becomes ?(false), and the run fails.
+        abort_requested_ = false;
+        log::info("cycle") << "abort requested on the exogenous port: aborting the program";
+        put_program(program_, "?(false)");
+        paused_ = false;
+    }
+    if (paused_) return true;  // woken only to obey a request (debug): pause again
     term_t next_program = PL_new_term_ref();
     term_t next_history = PL_new_term_ref();
     switch (compute_step(next_program, next_history)) {
@@ -133,8 +152,17 @@ void Cycle::roll_forward(const prolog::Predicate& condition) {
     log::debug("cycle") << "rolled the database forward";
 }
 
-void Cycle::absorb_exogenous_events() {
-    for (em::ExogEvent& event : queue_.take_all()) {
+bool Cycle::absorb_exogenous_events() { return absorb(queue_.take_all()); }
+
+bool Cycle::absorb(std::vector<em::ExogEvent> events) {
+    bool entered = false;
+    for (em::ExogEvent& event : events) {
+        if (event.kind == em::ExogEvent::Kind::request && event.text == "debug") {
+            // Served here, in order: the snapshot shows the events before it.
+            if (interrupt_to_record_) record_interrupt(event, event.text);
+            snapshot(history_);
+            continue;
+        }
         term_t action = PL_new_term_ref();
         try {
             prolog::parse_term(event.text, action);
@@ -153,16 +181,40 @@ void Cycle::absorb_exogenous_events() {
             }
             action = args + 1;
         }
+        // halt and abort from the port enter the history as they always
+        // did, and the cycle obeys them whatever the program does with them.
+        if (event.kind == em::ExogEvent::Kind::request) {
+            if (event.text == "halt") halt_requested_ = true;
+            if (event.text == "abort") abort_requested_ = true;
+        }
         term_t extended = PL_new_term_ref();
         prolog::cons(extended, action, history_);
         prolog::put(history_, extended);
         // Port events arrive in canonical (writeq) text already.
-        std::string text = event.kind == em::ExogEvent::Kind::action ? event.text : text_of(action);
+        std::string text = event.kind == em::ExogEvent::Kind::device_code ? text_of(action) : event.text;
         // One line per event would flood the log under a burst: the trace has them all.
         log::debug("cycle") << "exogenous " << text << " (" << event.source << ")";
         if (interrupt_to_record_) record_interrupt(event, text);
         trace_.exog(text, event.source, event.arrived);
         note_action(text);
+        entered = true;
+    }
+    return entered;
+}
+
+void Cycle::absorb_accepted_at_end() {
+    // From now on the port answers `error the run has ended`; what it has
+    // answered `ok` is still pending here and goes into the history (and
+    // the trace) before the end record.
+    std::vector<em::ExogEvent> rest = queue_.close();
+    if (rest.empty()) return;
+    try {
+        Frame frame;
+        frame.keep();
+        absorb(std::move(rest));
+    } catch (const std::exception& error) {
+        log::error("cycle") << "events accepted at the end of the run could not enter the history: "
+                            << error.what();
     }
 }
 
@@ -333,8 +385,7 @@ void Cycle::execute_domain_action(term_t action, term_t history_with_action, ter
 }
 
 void Cycle::note_interrupt() {
-    // The event that caused it may still be being checked (announced by
-    // the port): its record is written when it enters the history.
+    // Its record is written when the event that caused it enters the history.
     interrupted_at_ = std::chrono::steady_clock::now();
     interrupt_to_record_ = true;
     log::debug("cycle") << "step interrupted";
@@ -360,15 +411,25 @@ void Cycle::wait_for_exogenous_event() {
     roll_forward(can_roll_);
     if (queue_.size() == 0) log::info("cycle") << "waiting for an exogenous action";
     waiting_ = true;
-    queue_.wait_for_event([this] { return stop_requested(); });
+    // A debug request is served without ending the wait: only an event that
+    // enters the history (or halt, abort, a stop) does.
+    for (;;) {
+        queue_.wait_for_event([this] { return stop_requested(); });
+        if (stop_requested() || absorb_exogenous_events() || halt_requested_ || abort_requested_) break;
+    }
     waiting_ = false;
 }
 
 void Cycle::hold_while_paused() {
     if (!paused_) return;
-    log::info("cycle") << "paused";
+    if (!pause_logged_) log::info("cycle") << "paused";
+    pause_logged_ = true;
+    // Returns also for a request (halt, abort, debug), obeyed paused or not.
     queue_.wait_while([this] { return paused_.load() && !stop_requested(); });
-    if (!stop_requested()) log::info("cycle") << "resumed";
+    if (!paused_ && !stop_requested()) {
+        log::info("cycle") << "resumed";
+        pause_logged_ = false;
+    }
 }
 
 void Cycle::snapshot(term_t history) {

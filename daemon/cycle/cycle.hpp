@@ -11,6 +11,7 @@
 #include <functional>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "cycle/cycle_control.hpp"
 #include "cycle/exog_queue.hpp"
@@ -53,7 +54,11 @@ private:
 
     bool iterate(RunStatus& status);
     void roll_forward(const prolog::Predicate& condition);
-    void absorb_exogenous_events();
+    // Pending events into the history (a debug request is served instead);
+    // true when something entered the history.
+    bool absorb_exogenous_events();
+    bool absorb(std::vector<em::ExogEvent> events);
+    void absorb_accepted_at_end();
     StepKind compute_step(term_t next_program, term_t next_history);
     bool act(term_t next_program, term_t next_history);
     void execute_domain_action(term_t action, term_t history_with_action, term_t next_history);
@@ -83,6 +88,9 @@ private:
     std::atomic<bool> waiting_{false};
     std::chrono::steady_clock::time_point interrupted_at_{};
     bool interrupt_to_record_ = false;
+    bool halt_requested_ = false;   // by the port: the run ends `halted` before the next step
+    bool abort_requested_ = false;  // by the port: the program becomes ?(false)
+    bool pause_logged_ = false;
     std::atomic<long> history_length_{0};
     mutable std::mutex recent_mutex_;
     std::deque<std::string> recent_actions_;

@@ -48,27 +48,7 @@ void put_options(term_t list, std::size_t max_length, std::size_t max_depth) {
     prolog::put(list, tail);
 }
 
-// exog_line/4 answers an atom and a string: their text, without going
-// through write/1 (this runs once per event).
-std::string text_of(term_t term) {
-    char* chars = nullptr;
-    size_t length = 0;
-    if (!PL_get_nchars(term, &length, &chars, CVT_ATOM | CVT_STRING | BUF_STACK | REP_UTF8)) {
-        PL_clear_exception();
-        return prolog::text_of(term, false);
-    }
-    return std::string(chars, length);
-}
-
-// `status`, `pause`, `resume` (final full stop and layout optional).
-bool is_control_request(std::string_view line) {
-    auto begin = line.find_first_not_of(" \t\r\n");
-    if (begin == std::string_view::npos) return false;
-    auto end = line.find_last_not_of(" \t\r\n");
-    std::string_view word = line.substr(begin, end - begin + 1);
-    if (!word.empty() && word.back() == '.') word.remove_suffix(1);
-    return word == "status" || word == "pause" || word == "resume";
-}
+constexpr const char* kRunEnded = "error the run has ended";
 
 std::chrono::system_clock::time_point wall_time_of(std::chrono::steady_clock::time_point received) {
     const auto age = std::chrono::steady_clock::now() - received;
@@ -94,16 +74,12 @@ ExogPortHandler::~ExogPortHandler() = default;
 
 std::string ExogPortHandler::handle_line(std::string_view line,
                                          std::chrono::steady_clock::time_point received) {
-    // The step being computed starts unwinding while the line is checked
-    // (requests that never become events leave it alone).
-    struct Announcement {
-        em::ExogSink* sink;
-        explicit Announcement(em::ExogSink* s) : sink(s) { if (sink) sink->announce(); }
-        ~Announcement() { if (sink) sink->settle(); }
-    } announcement(is_control_request(line) ? nullptr : &sink_);
+    if (sink_.closed()) return kRunEnded;
+    // The line is checked first and only then handed on: a refused line
+    // never reaches the cycle, so it never interrupts the step being computed.
     const Decision decision = decide(line);
     if (decision.kind == "action") {
-        push(decision.text, received);
+        if (!offer(em::ExogEvent::Kind::action, decision.text, received)) return kRunEnded;
         return "ok " + decision.text;
     }
     if (decision.kind == "system") return system_request(decision.text, received);
@@ -130,7 +106,7 @@ ExogPortHandler::Decision ExogPortHandler::decide(std::string_view line) {
         // exog_line/4 is det by contract; failing is a bug on our side.
         throw prolog::PrologError("exog_port:exog_line/4 failed");
     }
-    return {text_of(args + 1), text_of(args + 2)};
+    return {prolog::atomic_text(args + 1), prolog::atomic_text(args + 2)};
 }
 
 std::string ExogPortHandler::system_request(const std::string& name,
@@ -146,21 +122,22 @@ std::string ExogPortHandler::system_request(const std::string& name,
         return "ok resume";
     }
     if (name == "status") return status_reply();
-    // halt, abort, debug: system exogenous actions, in order with the others.
+    // halt, abort, debug: requests the cycle obeys whatever the program, in
+    // order with the events before them.
+    if (!offer(em::ExogEvent::Kind::request, name, received)) return kRunEnded;
     log::info(kLog) << name << " requested on the exogenous port";
-    push(name, received);
     return "ok " + name;
 }
 
-void ExogPortHandler::push(const std::string& action,
-                           std::chrono::steady_clock::time_point received) {
+bool ExogPortHandler::offer(em::ExogEvent::Kind kind, const std::string& text,
+                            std::chrono::steady_clock::time_point received) {
     em::ExogEvent event;
-    event.kind = em::ExogEvent::Kind::action;
-    event.text = action;
+    event.kind = kind;
+    event.text = text;
     event.source = "port";
     event.received = received;
     event.arrived = wall_time_of(received);
-    sink_.push(std::move(event));
+    return sink_.offer(std::move(event));
 }
 
 std::string ExogPortHandler::status_reply() const {

@@ -1,9 +1,10 @@
 #pragma once
 // What a line of the exogenous port means, as the daemon decides it: the line
 // is read by prolog/em/exog_port.pl as data and checked against the domain's
-// exog_action/1. Accepted actions and the system requests halt/abort/debug go
-// into the exogenous queue (the program's system interrupts react to them);
-// pause/resume/status are asked of the cycle directly.
+// exog_action/1. Only then is it handed on: accepted actions and the requests
+// halt/abort/debug go into the exogenous queue (the cycle obeys the requests
+// whatever the program); pause/resume/status are asked of the cycle directly.
+// Once the run has ended every line is answered `error the run has ended`.
 #include "cycle/cycle_control.hpp"
 #include "em/exog_line_handler.hpp"
 #include "em/exog_sink.hpp"
@@ -41,7 +42,9 @@ private:
     Decision decide(std::string_view line);
     std::string system_request(const std::string& name,
                                std::chrono::steady_clock::time_point received);
-    void push(const std::string& action, std::chrono::steady_clock::time_point received);
+    // false: the run has ended, the event was not taken.
+    bool offer(em::ExogEvent::Kind kind, const std::string& text,
+               std::chrono::steady_clock::time_point received);
     std::string status_reply() const;
 
     em::ExogSink& sink_;

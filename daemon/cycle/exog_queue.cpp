@@ -1,13 +1,39 @@
 #include "cycle/exog_queue.hpp"
 
+#include <algorithm>
+
+#include "log/log.hpp"
+
 namespace indigologd::cycle {
 
 void ExogQueue::push(em::ExogEvent event) {
+    const std::string text = event.text;
+    const std::string source = event.source;
+    if (!offer(std::move(event)))
+        log::warn("cycle") << "exogenous " << text << " from " << source
+                           << " arrived after the end of the run: dropped";
+}
+
+bool ExogQueue::offer(em::ExogEvent event) {
     event.queued = std::chrono::steady_clock::now();
     std::lock_guard<std::mutex> lock(mutex_);
+    if (closed_) return false;
+    if (event.kind == em::ExogEvent::Kind::request) {
+        const bool pending = std::any_of(events_.begin(), events_.end(), [&](const em::ExogEvent& e) {
+            return e.kind == em::ExogEvent::Kind::request && e.text == event.text;
+        });
+        if (pending) return true;  // it will be obeyed once: nothing to interrupt again
+        ++requests_;
+    }
     events_.push_back(std::move(event));
     if (running_step_) running_step_->raise();
     changed_.notify_all();
+    return true;
+}
+
+bool ExogQueue::closed() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return closed_;
 }
 
 std::vector<em::ExogEvent> ExogQueue::take_all() {
@@ -15,7 +41,19 @@ std::vector<em::ExogEvent> ExogQueue::take_all() {
     std::vector<em::ExogEvent> taken(std::make_move_iterator(events_.begin()),
                                      std::make_move_iterator(events_.end()));
     events_.clear();
+    requests_ = 0;
     return taken;
+}
+
+std::vector<em::ExogEvent> ExogQueue::close() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    closed_ = true;
+    std::vector<em::ExogEvent> rest(std::make_move_iterator(events_.begin()),
+                                    std::make_move_iterator(events_.end()));
+    events_.clear();
+    requests_ = 0;
+    changed_.notify_all();
+    return rest;
 }
 
 std::size_t ExogQueue::size() const {
@@ -29,23 +67,8 @@ std::optional<em::ExogEvent> ExogQueue::oldest() const {
     return events_.front();
 }
 
-void ExogQueue::announce() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    ++announced_;
-    if (running_step_) running_step_->raise();
-}
-
-void ExogQueue::settle() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (announced_ > 0) --announced_;
-    changed_.notify_all();
-}
-
 bool ExogQueue::begin_step(prolog::StepInterrupt& interrupt) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    if (announced_ > 0 && events_.empty())
-        changed_.wait_for(lock, std::chrono::milliseconds(1),
-                          [&] { return announced_ == 0 || !events_.empty(); });
+    std::lock_guard<std::mutex> lock(mutex_);
     if (!events_.empty()) return false;
     interrupt.begin_step();
     running_step_ = &interrupt;
@@ -65,7 +88,7 @@ void ExogQueue::wait_for_event(const std::function<bool()>& stop) {
 
 void ExogQueue::wait_while(const std::function<bool()>& hold) {
     std::unique_lock<std::mutex> lock(mutex_);
-    changed_.wait(lock, [&] { return !hold(); });
+    changed_.wait(lock, [&] { return requests_ > 0 || !hold(); });
 }
 
 void ExogQueue::notify(bool abort_step) {

@@ -1,6 +1,8 @@
 #pragma once
 // The one queue of exogenous events (the port, devices, the internal device),
-// in arrival order. A push while a step is being computed interrupts it.
+// in arrival order. A push while a step is being computed interrupts it:
+// only checked events and the port's requests are pushed, so a line that is
+// refused never costs the agent a step.
 #include <condition_variable>
 #include <deque>
 #include <functional>
@@ -15,9 +17,12 @@ namespace indigologd::cycle {
 
 class ExogQueue : public em::ExogSink {
 public:
+    // Dropped (with a log line) once the queue is closed.
     void push(em::ExogEvent event) override;
-    void announce() override;
-    void settle() override;
+    // False once closed. A request (halt, abort, debug) already pending is
+    // not queued again: the duplicate is answered but costs nothing.
+    bool offer(em::ExogEvent event) override;
+    bool closed() const override;
 
     // Cycle thread: all pending events, oldest first.
     std::vector<em::ExogEvent> take_all();
@@ -26,17 +31,21 @@ public:
     // interrupt's latency); nullopt when nothing is pending.
     std::optional<em::ExogEvent> oldest() const;
 
+    // Cycle thread, at the end of the run: takes no more events from now on
+    // and returns the ones still pending (they were accepted: they go into
+    // the history before the end).
+    std::vector<em::ExogEvent> close();
+
     // Starts an interruptible step unless events are already waiting (then
     // false: absorb them first). Together with push() under one lock, no
-    // event can slip in between "nothing pending" and "step running". While
-    // an announced line is still being checked it waits for the verdict (a
-    // millisecond at most) rather than start a step the event would abort.
+    // event can slip in between "nothing pending" and "step running".
     bool begin_step(prolog::StepInterrupt& interrupt);
     void end_step(prolog::StepInterrupt& interrupt);
 
     // Blocks until an event is pending or `stop()` is true (re-checked on notify()).
     void wait_for_event(const std::function<bool()>& stop);
-    // Blocks while `hold()` is true.
+    // Blocks while `hold()` is true and no request is pending (a request is
+    // obeyed paused or not).
     void wait_while(const std::function<bool()>& hold);
     // Wakes every waiter so it re-checks its condition, and aborts the step
     // being computed when `abort_step` (a stop request, say).
@@ -47,7 +56,8 @@ private:
     std::condition_variable changed_;
     std::deque<em::ExogEvent> events_;
     prolog::StepInterrupt* running_step_ = nullptr;
-    int announced_ = 0;  // lines being checked (announce() not yet settled)
+    int requests_ = 0;  // requests among events_
+    bool closed_ = false;
 };
 
 }  // namespace indigologd::cycle

@@ -11,6 +11,7 @@ struct ExogEvent {
     enum class Kind {
         action,       // `text` is an exogenous action already checked (exog port)
         device_code,  // `text` is a device's low-level code, to translate
+        request,      // `text` is a request to the daemon from the port: halt, abort, debug
     };
     Kind kind = Kind::action;
     std::string text;    // term text, writeq style
@@ -25,15 +26,19 @@ struct ExogEvent {
 class ExogSink {
 public:
     virtual ~ExogSink() = default;
-    // Thread-safe; never blocks for long; keeps arrival order.
+    // Thread-safe; never blocks for long; keeps arrival order. Only an event
+    // already checked is pushed: a push may abort the step being computed.
     virtual void push(ExogEvent event) = 0;
 
-    // A line that may be an event has arrived and is being checked: the sink
-    // may start aborting the step being computed now, so that leaving it
-    // overlaps the check. Each announce() is followed by one settle(), after
-    // the event was pushed or rejected.
-    virtual void announce() {}
-    virtual void settle() {}
+    // push() for a producer that answers for the event (the port says `ok`
+    // only when this returns true): false when the sink takes no more
+    // events because the run has ended. An event taken is never lost.
+    virtual bool offer(ExogEvent event) {
+        push(std::move(event));
+        return true;
+    }
+    // True once the run has ended: nothing is taken any more.
+    virtual bool closed() const { return false; }
 };
 
 }  // namespace indigologd::em

@@ -6,14 +6,41 @@
 namespace indigologd::prolog {
 
 std::string text_of(term_t term, bool quoted) {
+    // BUF_STACK strings are freed only when a foreign predicate returns or
+    // their mark is released. The cycle and the port's thread call this
+    // outside any foreign predicate, millions of times in a long run:
+    // without the mark every text stays allocated until Prolog aborts with
+    // "Too many stacked strings" (about 2^20 of them).
+    std::string text;
+    bool printed = false;
+    PL_STRINGS_MARK();
     char* chars = nullptr;
     size_t length = 0;
     unsigned flags = (quoted ? CVT_WRITEQ : CVT_WRITE) | BUF_STACK | REP_UTF8;
-    if (!PL_get_nchars(term, &length, &chars, flags)) {
-        PL_clear_exception();
-        return "<unprintable term>";
+    if (PL_get_nchars(term, &length, &chars, flags)) {
+        text.assign(chars, length);
+        printed = true;
     }
-    return std::string(chars, length);
+    PL_STRINGS_RELEASE();
+    if (printed) return text;
+    PL_clear_exception();
+    return "<unprintable term>";
+}
+
+std::string atomic_text(term_t term) {
+    std::string text;
+    bool found = false;
+    PL_STRINGS_MARK();  // as in text_of: no string outlives this call
+    char* chars = nullptr;
+    size_t length = 0;
+    if (PL_get_nchars(term, &length, &chars, CVT_ATOM | CVT_STRING | BUF_STACK | REP_UTF8)) {
+        text.assign(chars, length);
+        found = true;
+    }
+    PL_STRINGS_RELEASE();
+    if (found) return text;
+    PL_clear_exception();
+    return text_of(term, false);
 }
 
 void parse_term(std::string_view text, term_t out) {

@@ -7,7 +7,13 @@
 namespace indigologd::prolog {
 
 // The term as Prolog text: writeq style when quoted, print style otherwise.
+// Callable on any thread with an engine, in or out of a foreign predicate:
+// the text is copied out and Prolog's buffer released before returning.
 std::string text_of(term_t term, bool quoted = true);
+
+// The text of an atom or a string as it is (no quotes); other terms as
+// text_of(term, false). Same buffer discipline as text_of.
+std::string atomic_text(term_t term);
 
 // Reads `text` as one term into `out` (data: nothing is called). Throws
 // PrologError with the syntax error's message when it is not a term.

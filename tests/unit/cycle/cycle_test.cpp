@@ -66,12 +66,15 @@ protected:
     }
 
     // Runs `program` (text); `during` runs on another thread meanwhile.
-    RunResult run_program(const std::string& program, std::function<void(cycle::Cycle&, cycle::ExogQueue&)> during = {}) {
+    // `finished` is the cycle's on_finished hook.
+    RunResult run_program(const std::string& program, std::function<void(cycle::Cycle&, cycle::ExogQueue&)> during = {},
+                          std::function<void()> finished = {}) {
         RunResult result;
         {
             trace::TraceWriter trace(trace_path_);
             cycle::ExogQueue queue;
             cycle::Cycle cycle(device_, trace, queue);
+            if (finished) cycle.on_finished(finished);
             std::thread helper;
             if (during) helper = std::thread([&] { during(cycle, queue); });
             cycle::CycleOptions options;
@@ -253,4 +256,138 @@ TEST_F(CycleTest, UnknownDeviceCodeIsDroppedNotFatal) {
     EXPECT_EQ(r.status, cycle::RunStatus::final);
     EXPECT_EQ(r.executed, "a");
     EXPECT_FALSE(contains(r.trace, R"j("kind":"exog","term":"no_such_code)j")) << r.trace;
+}
+
+namespace {
+
+void request(cycle::ExogQueue& queue, const std::string& name) {
+    em::ExogEvent event;
+    event.kind = em::ExogEvent::Kind::request;
+    event.text = name;
+    event.source = "port";
+    queue.push(event);
+}
+
+// Polls `done` for up to 2 s.
+bool eventually(const std::function<bool()>& done) {
+    for (int i = 0; i < 400; ++i) {
+        if (done()) return true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return done();
+}
+
+std::size_t occurrences(const std::string& text, const std::string& part) {
+    std::size_t n = 0;
+    for (auto at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
+    return n;
+}
+
+}  // namespace
+
+TEST_F(CycleTest, HaltRequestEndsAProgramWithoutInterruptsWhileAStepIsComputed) {
+    auto started = std::chrono::steady_clock::now();
+    RunResult r = run_program("[?(spin(20)), a]", [](cycle::Cycle& cycle, cycle::ExogQueue& queue) {
+        EXPECT_TRUE(eventually([&] { return cycle.status().computing_step; }));
+        request(queue, "halt");
+    });
+    EXPECT_EQ(r.status, cycle::RunStatus::halted);
+    EXPECT_EQ(r.executed, "");
+    EXPECT_LT(std::chrono::steady_clock::now() - started, std::chrono::seconds(15));
+    EXPECT_TRUE(contains(r.trace, R"j("kind":"exog","term":"halt","source":"port")j")) << r.trace;
+    EXPECT_TRUE(contains(r.trace, R"j("status":"halted")j")) << r.trace;
+}
+
+TEST_F(CycleTest, HaltRequestEndsAPausedRun) {
+    RunResult r = run_program("[break_exec, a]", [](cycle::Cycle& cycle, cycle::ExogQueue& queue) {
+        EXPECT_TRUE(eventually([&] { return cycle.status().paused; }));
+        push(queue, "e1");  // an event does not end the pause
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        EXPECT_EQ(cycle.status().pending_events, 1u);
+        request(queue, "halt");
+    });
+    EXPECT_EQ(r.status, cycle::RunStatus::halted);
+    EXPECT_EQ(r.executed, "");
+    // Both were accepted: both are in the history, in order, before the end.
+    auto e1 = r.trace.find(R"j("term":"e1")j");
+    auto halt = r.trace.find(R"j("term":"halt")j");
+    ASSERT_NE(e1, std::string::npos) << r.trace;
+    ASSERT_NE(halt, std::string::npos) << r.trace;
+    EXPECT_LT(e1, halt);
+}
+
+TEST_F(CycleTest, AbortRequestFailsAProgramWithoutInterrupts) {
+    RunResult r = run_program("[?(spin(20)), a]", [](cycle::Cycle& cycle, cycle::ExogQueue& queue) {
+        EXPECT_TRUE(eventually([&] { return cycle.status().computing_step; }));
+        request(queue, "abort");
+    });
+    EXPECT_EQ(r.status, cycle::RunStatus::failed);
+    EXPECT_EQ(r.executed, "");
+    EXPECT_TRUE(contains(r.trace, R"j("kind":"exog","term":"abort","source":"port")j")) << r.trace;
+}
+
+TEST_F(CycleTest, AbortRequestEndsAPause) {
+    RunResult r = run_program("[break_exec, a]", [](cycle::Cycle& cycle, cycle::ExogQueue& queue) {
+        EXPECT_TRUE(eventually([&] { return cycle.status().paused; }));
+        request(queue, "abort");
+    });
+    EXPECT_EQ(r.status, cycle::RunStatus::failed);
+    EXPECT_EQ(r.executed, "");
+}
+
+TEST_F(CycleTest, DebugRequestWhilePausedWritesASnapshotAndStaysPaused) {
+    std::string trace_path = trace_path_;
+    RunResult r = run_program("[a, break_exec, b]", [&](cycle::Cycle& cycle, cycle::ExogQueue& queue) {
+        EXPECT_TRUE(eventually([&] { return cycle.status().paused; }));
+        request(queue, "debug");
+        EXPECT_TRUE(eventually([&] { return contains(read_file(trace_path), R"j("kind":"debug")j"); }));
+        EXPECT_TRUE(cycle.status().paused);
+        EXPECT_EQ(device_.executed(), "a");
+        cycle.resume();
+    });
+    EXPECT_EQ(r.status, cycle::RunStatus::final);
+    EXPECT_EQ(r.executed, "a b");
+    EXPECT_TRUE(contains(r.trace, R"j("program":"[b]")j")) << r.trace;
+    EXPECT_FALSE(contains(r.trace, R"j("kind":"exog","term":"debug")j")) << r.trace;
+}
+
+TEST_F(CycleTest, DebugRequestDoesNotEndAWait) {
+    std::string trace_path = trace_path_;
+    RunResult r = run_program("[wait, if(haveExecuted(e1), a, b)]", [&](cycle::Cycle& cycle, cycle::ExogQueue& queue) {
+        EXPECT_TRUE(eventually([&] { return cycle.status().waiting; }));
+        request(queue, "debug");
+        EXPECT_TRUE(eventually([&] { return contains(read_file(trace_path), R"j("kind":"debug")j"); }));
+        EXPECT_TRUE(cycle.status().waiting);
+        push(queue, "e1");
+    });
+    EXPECT_EQ(r.status, cycle::RunStatus::final);
+    EXPECT_EQ(r.executed, "a");
+}
+
+TEST_F(CycleTest, EveryEventTakenBeforeTheEndIsInTheHistory) {
+    // Events offered every half millisecond while a short program runs:
+    // each one the queue took (the port would have answered `ok`) is in the
+    // trace, before the end record; after the end none is taken.
+    long taken = 0;
+    RunResult r = run_program("[wait, a, b, a, b, a, b]", [&](cycle::Cycle&, cycle::ExogQueue& queue) {
+        for (int i = 0; i < 100000; ++i) {  // 50 s at most: the run ends long before
+            em::ExogEvent event;
+            event.text = "e1";
+            event.source = "test";
+            if (!queue.offer(event)) break;
+            ++taken;
+            std::this_thread::sleep_for(std::chrono::microseconds(500));
+        }
+        EXPECT_TRUE(queue.closed());
+    }, [] {
+        // The end takes a while (devices are stopped here): events offered
+        // meanwhile are refused, never taken and lost.
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    });
+    EXPECT_EQ(r.status, cycle::RunStatus::final);
+    EXPECT_GT(taken, 0);
+    EXPECT_EQ(occurrences(r.trace, R"j("kind":"exog","term":"e1")j"), static_cast<std::size_t>(taken));
+    auto end = r.trace.find(R"j("kind":"end")j");
+    ASSERT_NE(end, std::string::npos);
+    EXPECT_GT(end, r.trace.rfind(R"j("kind":"exog")j"));
 }

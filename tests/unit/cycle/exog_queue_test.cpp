@@ -1,9 +1,11 @@
-// The exogenous queue: arrival order, and the announce/settle handshake that
-// lets a step unwind while the port is still checking a line.
+// The exogenous queue: arrival order, a push interrupts the running step,
+// requests end a pause and are not queued twice, and a closed queue (the
+// run has ended) takes nothing but hands back what was pending.
 #include <gtest/gtest.h>
 
 #include <SWI-Prolog.h>
 
+#include <atomic>
 #include <chrono>
 #include <thread>
 
@@ -54,15 +56,12 @@ TEST(ExogQueue, KeepsArrivalOrder) {
     EXPECT_EQ(queue.size(), 0u);
 }
 
-TEST(ExogQueue, AnnounceAbortsTheRunningStep) {
+TEST(ExogQueue, PushAbortsTheRunningStep) {
     cycle::ExogQueue queue;
     prolog::StepInterrupt interrupt;
     std::thread port([&] {
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
-        queue.announce();  // the line is still being checked
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
         queue.push(event("e1"));
-        queue.settle();
     });
     auto started = Clock::now();
     EXPECT_TRUE(spin_step_interrupted(queue, interrupt));
@@ -73,37 +72,58 @@ TEST(ExogQueue, AnnounceAbortsTheRunningStep) {
     EXPECT_EQ(queue.take_all().size(), 1u);
 }
 
-TEST(ExogQueue, StepWaitsBrieflyForAnAnnouncedLine) {
+TEST(ExogQueue, ClosedQueueTakesNothingAndHandsBackWhatWasPending) {
     cycle::ExogQueue queue;
-    prolog::StepInterrupt interrupt;
-    queue.announce();
-    std::thread port([&] {
-        std::this_thread::sleep_for(std::chrono::microseconds(200));
-        queue.push(event("e1"));
-        queue.settle();
+    EXPECT_FALSE(queue.closed());
+    EXPECT_TRUE(queue.offer(event("e1")));
+    EXPECT_TRUE(queue.offer(event("e2")));
+    auto rest = queue.close();
+    ASSERT_EQ(rest.size(), 2u);
+    EXPECT_EQ(rest[0].text, "e1");
+    EXPECT_EQ(rest[1].text, "e2");
+    EXPECT_TRUE(queue.closed());
+    EXPECT_FALSE(queue.offer(event("e3")));
+    queue.push(event("e4"));  // a device's event after the end: dropped with a log line
+    EXPECT_EQ(queue.size(), 0u);
+}
+
+TEST(ExogQueue, PendingRequestIsNotQueuedTwice) {
+    cycle::ExogQueue queue;
+    em::ExogEvent debug = event("debug");
+    debug.kind = em::ExogEvent::Kind::request;
+    EXPECT_TRUE(queue.offer(debug));
+    EXPECT_TRUE(queue.offer(event("e1")));
+    EXPECT_TRUE(queue.offer(debug));  // answered, but the first one is still pending
+    EXPECT_EQ(queue.size(), 2u);
+    queue.take_all();
+    EXPECT_TRUE(queue.offer(debug));  // served: a new one counts again
+    EXPECT_EQ(queue.size(), 1u);
+}
+
+TEST(ExogQueue, RequestEndsAHoldButAnEventDoesNot) {
+    cycle::ExogQueue queue;
+    std::atomic<bool> held_done{false};
+    std::atomic<bool> release{false};  // only so that a failing test still ends
+    std::thread cycle([&] {
+        queue.wait_while([&] { return !release.load(); });  // paused
+        held_done = true;
     });
-    // The verdict comes within the wait: absorb the event, do not start a step.
-    EXPECT_FALSE(queue.begin_step(interrupt));
-    port.join();
-    EXPECT_EQ(queue.take_all().size(), 1u);
+    queue.push(event("e1"));  // an event waits for the resume
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    EXPECT_FALSE(held_done.load());
+    em::ExogEvent halt = event("halt");
+    halt.kind = em::ExogEvent::Kind::request;
+    queue.push(halt);
+    for (int i = 0; i < 1000 && !held_done; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    EXPECT_TRUE(held_done.load());
+    release = true;
+    queue.notify();
+    cycle.join();
 }
 
-TEST(ExogQueue, RejectedLineLetsTheStepStart) {
+TEST(ExogQueue, StepStartsWhenNothingIsPending) {
     cycle::ExogQueue queue;
     prolog::StepInterrupt interrupt;
-    queue.announce();
-    queue.settle();  // rejected: nothing pushed
     EXPECT_TRUE(queue.begin_step(interrupt));
     queue.end_step(interrupt);
-}
-
-TEST(ExogQueue, AnUnsettledAnnouncementDelaysAStepOnlyBriefly) {
-    cycle::ExogQueue queue;
-    prolog::StepInterrupt interrupt;
-    queue.announce();  // its check never ends (within this test)
-    auto started = Clock::now();
-    EXPECT_TRUE(queue.begin_step(interrupt));
-    queue.end_step(interrupt);
-    EXPECT_LT(Clock::now() - started, std::chrono::milliseconds(500));
-    queue.settle();
 }

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -28,6 +29,13 @@ public:
         std::lock_guard<std::mutex> lock(mutex_);
         events_.push_back(std::move(event));
     }
+    bool offer(em::ExogEvent event) override {
+        if (ended) return false;
+        push(std::move(event));
+        return true;
+    }
+    bool closed() const override { return ended; }
+    std::atomic<bool> ended{false};  // the run has ended
     std::vector<em::ExogEvent> events() const {
         std::lock_guard<std::mutex> lock(mutex_);
         return events_;
@@ -150,7 +158,7 @@ TEST_F(ExogPortHandlerTest, RandomInputIsAnsweredLineByLine) {
     }
 }
 
-TEST_F(ExogPortHandlerTest, HaltAbortDebugAreQueuedAsSystemActions) {
+TEST_F(ExogPortHandlerTest, HaltAbortDebugAreQueuedAsRequests) {
     TestClient client(server_->port());
     ASSERT_TRUE(client.send("halt.\nabort\ndebug.\n"));
     EXPECT_EQ(client.read_line(), "ok halt");
@@ -161,6 +169,18 @@ TEST_F(ExogPortHandlerTest, HaltAbortDebugAreQueuedAsSystemActions) {
     EXPECT_EQ(events[0].text, "halt");
     EXPECT_EQ(events[1].text, "abort");
     EXPECT_EQ(events[2].text, "debug");
+    for (const auto& event : events) EXPECT_EQ(event.kind, em::ExogEvent::Kind::request);
+}
+
+TEST_F(ExogPortHandlerTest, AfterTheEndOfTheRunEveryLineIsAnsweredSo) {
+    TestClient client(server_->port());
+    ASSERT_TRUE(client.send("on(1)\n"));
+    EXPECT_EQ(client.read_line(), "ok on(1)");
+    sink_.ended = true;
+    ASSERT_TRUE(client.send("on(2)\nhalt\npause\nstatus\nfly(me)\n\n"));
+    for (int i = 0; i < 6; ++i) EXPECT_EQ(client.read_line(), "error the run has ended");
+    EXPECT_EQ(sink_.events().size(), 1u);
+    EXPECT_FALSE(control_.paused.load());
 }
 
 TEST_F(ExogPortHandlerTest, PauseResumeStatusGoToTheCycle) {
