@@ -145,7 +145,7 @@ std::string ExogPortHandler::status_reply() const {
     std::ostringstream out;
     out << std::boolalpha << "ok status history=" << status.history_length
         << " pending=" << status.pending_events << " computing=" << status.computing_step
-        << " paused=" << status.paused << " last=[";
+        << " paused=" << status.paused << " waiting=" << status.waiting << " last=[";
     for (std::size_t i = 0; i < status.last_actions.size(); ++i) {
         if (i) out << ',';
         out << status.last_actions[i];

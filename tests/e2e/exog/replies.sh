@@ -17,7 +17,7 @@ expect_eq "replies" "$expected" "$replies"
 
 # status: history length, pending events, whether a step is computed, last actions.
 status=$(send 'status\n')
-[[ "$status" =~ ^ok\ status\ history=[0-9]+\ pending=[0-9]+\ computing=(true|false)\ paused=false\ last=\[.*\]$ ]] \
+[[ "$status" =~ ^ok\ status\ history=[0-9]+\ pending=[0-9]+\ computing=(true|false)\ paused=false\ waiting=(true|false)\ last=\[.*\]$ ]] \
     || fail "status reply: $status"
 [[ "$status" == *"e(1,2)"* ]] || fail "status does not show the last action: $status"
 

@@ -188,10 +188,10 @@ TEST_F(ExogPortHandlerTest, PauseResumeStatusGoToTheCycle) {
     ASSERT_TRUE(client.send("pause\nstatus.\nresume.\nstatus\n"));
     EXPECT_EQ(client.read_line(), "ok pause");
     EXPECT_EQ(client.read_line(),
-              "ok status history=12 pending=2 computing=true paused=true last=[up,on(3)]");
+              "ok status history=12 pending=2 computing=true paused=true waiting=false last=[up,on(3)]");
     EXPECT_EQ(client.read_line(), "ok resume");
     EXPECT_EQ(client.read_line(),
-              "ok status history=12 pending=2 computing=true paused=false last=[up,on(3)]");
+              "ok status history=12 pending=2 computing=true paused=false waiting=false last=[up,on(3)]");
     EXPECT_TRUE(sink_.events().empty());
 }
 

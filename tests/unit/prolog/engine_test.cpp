@@ -212,3 +212,36 @@ TEST(StepInterrupt, EachStepHasItsOwnGeneration) {
     interrupt.end_step();
     EXPECT_EQ(interrupt.generation(), before + 2);
 }
+
+namespace {
+
+// More texts than Prolog's stack of string buffers holds (about 2^20): had
+// one outlived its call, Prolog would abort the process with "Too many
+// stacked strings", as a run of a million actions once did.
+constexpr int kManyTexts = 1100000;
+
+}  // namespace
+
+TEST(Terms, TextsOnTheMainEngineDoNotPileUp) {
+    prolog::Frame frame;
+    term_t term = PL_new_term_ref();
+    prolog::parse_term("f(x, 'A b', [1, 2])", term);
+    std::size_t total = 0;
+    for (int i = 0; i < kManyTexts; ++i) total += prolog::text_of(term, i % 2 == 0).size();
+    EXPECT_EQ(prolog::text_of(term), "f(x,'A b',[1,2])");
+    EXPECT_GT(total, 0u);
+}
+
+TEST(Terms, TextsOnAnotherThreadDoNotPileUp) {
+    // The exogenous port's thread reads every line's verdict this way.
+    std::string last;
+    std::thread port([&] {
+        prolog::ThreadEngine engine;
+        prolog::Frame frame;
+        term_t text = PL_new_term_ref();
+        ASSERT_TRUE(PL_put_chars(text, PL_STRING | REP_UTF8, static_cast<size_t>(-1), "ok on(3)"));
+        for (int i = 0; i < kManyTexts; ++i) last = prolog::atomic_text(text);
+    });
+    port.join();
+    EXPECT_EQ(last, "ok on(3)");
+}
