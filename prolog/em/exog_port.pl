@@ -19,8 +19,10 @@ look inside a term.
 %!  system_request(?Name) is nondet.
 %
 %   Name is a request to the daemon rather than an exogenous action of the
-%   domain: `halt`, `abort` and `debug` become the system exogenous actions
-%   of the same name, `pause`, `resume` and `status` go to the cycle.
+%   domain, obeyed whatever the program: `halt` and `abort` end or fail the
+%   run (entering the history as the system exogenous actions of the same
+%   name), `debug` writes a snapshot, `pause`, `resume` and `status` go to
+%   the cycle directly.
 system_request(halt).
 system_request(abort).
 system_request(pause).

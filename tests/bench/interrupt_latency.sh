@@ -47,9 +47,9 @@ echo "interrupt_count: $n interrupts"
 echo "interrupt_latency_us_p50: $(pick 50) us"
 echo "interrupt_latency_us_p99: $(pick 99) us"
 echo "interrupt_latency_us_max: $(tail -1 "$tmp/lat") us"
-# The port announces a line before checking it, so the step unwinds while
-# the line is read and checked (interrupt_port_us: read to queued); the
-# event is in the history interrupt_in_history_us after it was read.
+# The port checks a line before it reaches the cycle (interrupt_port_us:
+# read to queued, the check included); the event is in the history
+# interrupt_in_history_us after it was read.
 echo "interrupt_port_us_p50: $(pick 50 "$tmp/queued") us"
 echo "interrupt_in_history_us_p50: $(pick 50 "$tmp/history") us"
 echo "interrupt_in_history_us_p99: $(pick 99 "$tmp/history") us"
