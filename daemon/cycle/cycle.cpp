@@ -156,9 +156,15 @@ bool Cycle::absorb_exogenous_events() { return absorb(queue_.take_all()); }
 
 bool Cycle::absorb(std::vector<em::ExogEvent> events) {
     bool entered = false;
+    int by_program = -1;  // does the program obey requests itself? (-1: not looked at yet)
     for (em::ExogEvent& event : events) {
-        if (event.kind == em::ExogEvent::Kind::request && event.text == "debug") {
+        if (event.kind == em::ExogEvent::Kind::request && by_program < 0)
+            by_program = has_system_interrupts(program_) ? 1 : 0;
+        if (event.kind == em::ExogEvent::Kind::request && event.text == "debug" &&
+            (by_program == 0 || paused_)) {
             // Served here, in order: the snapshot shows the events before it.
+            // A program with system interrupts that is not paused gets it in
+            // its history instead, and its debug_exec writes the snapshot.
             if (interrupt_to_record_) record_interrupt(event, event.text);
             snapshot(history_);
             continue;
@@ -181,11 +187,18 @@ bool Cycle::absorb(std::vector<em::ExogEvent> events) {
             }
             action = args + 1;
         }
-        // halt and abort from the port enter the history as they always
-        // did, and the cycle obeys them whatever the program does with them.
-        if (event.kind == em::ExogEvent::Kind::request) {
-            if (event.text == "halt") halt_requested_ = true;
-            if (event.text == "abort") abort_requested_ = true;
+        // halt and abort from the port enter the history. A program with
+        // system interrupts obeys them itself at its next step (halt_exec,
+        // abort_exec), so a pause must not hold them; any other program is
+        // ended (halt) or failed (abort) by the cycle.
+        if (event.kind == em::ExogEvent::Kind::request && event.text != "debug") {
+            if (by_program == 1) {
+                paused_ = false;
+            } else if (event.text == "halt") {
+                halt_requested_ = true;
+            } else if (event.text == "abort") {
+                abort_requested_ = true;
+            }
         }
         term_t extended = PL_new_term_ref();
         prolog::cons(extended, action, history_);
@@ -200,6 +213,36 @@ bool Cycle::absorb(std::vector<em::ExogEvent> events) {
         entered = true;
     }
     return entered;
+}
+
+bool Cycle::has_system_interrupts(term_t program) {
+    // prioritized_interrupts(L) puts the system interrupts first (congolog.pl)
+    // and they stay in the program it becomes: interrupt(haveExecuted(halt), _).
+    static const functor_t prioritized = PL_new_functor(PL_new_atom("prioritized_interrupts"), 1);
+    static const functor_t interrupt = PL_new_functor(PL_new_atom("interrupt"), 2);
+    static const functor_t have_executed = PL_new_functor(PL_new_atom("haveExecuted"), 1);
+    static const atom_t halt = PL_new_atom("halt");
+    Frame frame;
+    std::vector<term_t> pending{PL_copy_term_ref(program)};
+    term_t condition = PL_new_term_ref();
+    term_t request = PL_new_term_ref();
+    while (!pending.empty()) {
+        term_t term = pending.back();
+        pending.pop_back();
+        if (PL_is_functor(term, prioritized)) return true;
+        atom_t name;
+        if (PL_is_functor(term, interrupt) && PL_get_arg(1, term, condition) &&
+            PL_is_functor(condition, have_executed) && PL_get_arg(1, condition, request) &&
+            PL_get_atom(request, &name) && name == halt)
+            return true;
+        size_t arity = 0;
+        if (!PL_get_name_arity(term, nullptr, &arity)) continue;
+        for (size_t i = 1; i <= arity; ++i) {
+            term_t arg = PL_new_term_ref();
+            if (PL_get_arg(i, term, arg) && PL_is_compound(arg)) pending.push_back(arg);
+        }
+    }
+    return false;
 }
 
 void Cycle::absorb_accepted_at_end() {

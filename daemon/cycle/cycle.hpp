@@ -59,6 +59,9 @@ private:
     bool absorb_exogenous_events();
     bool absorb(std::vector<em::ExogEvent> events);
     void absorb_accepted_at_end();
+    // The program (or what it will become) has the system interrupts of
+    // prioritized_interrupts/1, so it obeys halt, abort and debug itself.
+    static bool has_system_interrupts(term_t program);
     StepKind compute_step(term_t next_program, term_t next_history);
     bool act(term_t next_program, term_t next_history);
     void execute_domain_action(term_t action, term_t history_with_action, term_t next_history);

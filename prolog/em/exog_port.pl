@@ -21,8 +21,9 @@ look inside a term.
 %   Name is a request to the daemon rather than an exogenous action of the
 %   domain, obeyed whatever the program: `halt` and `abort` end or fail the
 %   run (entering the history as the system exogenous actions of the same
-%   name), `debug` writes a snapshot, `pause`, `resume` and `status` go to
-%   the cycle directly.
+%   name, which the system interrupts of prioritized_interrupts/1 act on;
+%   the cycle itself ends any other program), `debug` writes a snapshot,
+%   `pause`, `resume` and `status` go to the cycle directly.
 system_request(halt).
 system_request(abort).
 system_request(pause).

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The exogenous port answers one reply per line as PROTOCOL.md §2 shows, the
 # accepted events (and only those) enter the history in order, system
-# requests work, and `halt.` ends the run cleanly as `halted` (it is never called).
+# requests work, and `halt.` ends the run cleanly (it is never called).
 source "$(dirname "$0")/lib/port.sh"
 
 start_daemon "$SOURCE_DIR/tests/e2e/exog/waiting_agent.pl"
@@ -61,7 +61,5 @@ heat
 halt'
 expect_eq "exogenous events in the trace" "$expected_terms" "$terms"
 grep -q '"kind":"end"' "$WORK/trace.jsonl" || fail "no end record in the trace"
-# halt is a request to the daemon: it enters the history and the run ends
-# `halted` at once, whatever the program's interrupts would do with it.
-grep -q '"kind":"end",.*"status":"halted"' "$WORK/trace.jsonl" || fail "halt did not end the run as halted"
+grep -q '"term":"halt_exec"' "$WORK/trace.jsonl" || fail "halt did not reach the program's system interrupt"
 echo "PASS replies"

@@ -5,6 +5,7 @@
 # fails the program (as abort_exec does); debug writes a snapshot, paused or
 # not, and the program goes on. Before, they were answered `ok` and ignored
 # unless the program had prioritized_interrupts, and a pause held a halt.
+# A program with prioritized_interrupts still obeys them itself (last case).
 source "$(dirname "$0")/lib/port.sh"
 AGENT=$SOURCE_DIR/tests/e2e/exog/slow_agent.pl
 
@@ -88,4 +89,15 @@ until_status "paused=true"
 expect_eq "abort after pause" "ok abort" "$(send 'abort\n')"
 wait_exit 1 "abort after pause"
 expect_eq "abort after pause: end" failed "$(end_status)"
-echo "PASS requests"
+
+# A program with system interrupts obeys them itself, as it always did
+# (halt_exec, a `final` end), and a pause does not hold the halt.
+rm -f "$WORK/trace.jsonl"
+start_daemon "$SOURCE_DIR/tests/e2e/exog/waiting_agent.pl"
+expect_eq "pause (interrupts)" "ok pause" "$(send 'pause\n')"
+until_status "paused=true"
+expect_eq "halt after pause (interrupts)" "ok halt" "$(send 'halt\n')"
+wait_exit 0 "halt after pause (interrupts)"
+expect_eq "halt after pause (interrupts): end" final "$(end_status)"
+grep -q '"kind":"system","term":"halt_exec"' "$WORK/trace.jsonl" || fail "the program's halt_exec did not run"
+echo "PASS requests (interrupts)"

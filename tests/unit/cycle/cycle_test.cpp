@@ -391,3 +391,40 @@ TEST_F(CycleTest, EveryEventTakenBeforeTheEndIsInTheHistory) {
     ASSERT_NE(end, std::string::npos);
     EXPECT_GT(end, r.trace.rfind(R"j("kind":"exog")j"));
 }
+
+TEST_F(CycleTest, ProgramWithSystemInterruptsObeysAHaltRequestItselfEvenWhenPaused) {
+    RunResult r = run_program("prioritized_interrupts([interrupt(true, [a, break_exec, b])])",
+                              [](cycle::Cycle& cycle, cycle::ExogQueue& queue) {
+                                  EXPECT_TRUE(eventually([&] { return cycle.status().paused; }));
+                                  request(queue, "halt");
+                              });
+    EXPECT_EQ(r.status, cycle::RunStatus::final) << r.trace;  // by its halt_exec, as ever
+    EXPECT_EQ(r.executed, "a");
+    EXPECT_TRUE(contains(r.trace, R"j("kind":"exog","term":"halt","source":"port")j")) << r.trace;
+    EXPECT_TRUE(contains(r.trace, R"j("kind":"system","term":"halt_exec")j")) << r.trace;
+}
+
+TEST_F(CycleTest, ProgramWithSystemInterruptsObeysAnAbortRequestItself) {
+    RunResult r = run_program("prioritized_interrupts([interrupt(true, [?(spin(20)), a])])",
+                              [](cycle::Cycle& cycle, cycle::ExogQueue& queue) {
+                                  EXPECT_TRUE(eventually([&] { return cycle.status().computing_step; }));
+                                  request(queue, "abort");
+                              });
+    EXPECT_EQ(r.status, cycle::RunStatus::failed) << r.trace;
+    EXPECT_EQ(r.executed, "");
+    EXPECT_TRUE(contains(r.trace, R"j("kind":"system","term":"abort_exec")j")) << r.trace;
+}
+
+TEST_F(CycleTest, ProgramWithSystemInterruptsGetsTheDebugRequestInItsHistory) {
+    RunResult r = run_program("prioritized_interrupts([interrupt(neg(haveExecuted(e1)), wait), interrupt(true, [a, halt_exec])])",
+                              [](cycle::Cycle& cycle, cycle::ExogQueue& queue) {
+                                  EXPECT_TRUE(eventually([&] { return cycle.status().waiting; }));
+                                  request(queue, "debug");
+                                  EXPECT_TRUE(eventually([&] { return cycle.status().waiting; }));
+                                  push(queue, "e1");
+                              });
+    EXPECT_EQ(r.status, cycle::RunStatus::final) << r.trace;
+    EXPECT_EQ(r.executed, "a");
+    EXPECT_TRUE(contains(r.trace, R"j("kind":"system","term":"debug_exec")j")) << r.trace;
+    EXPECT_EQ(occurrences(r.trace, R"j("kind":"debug")j"), 1u) << r.trace;
+}
