@@ -92,8 +92,9 @@ final(A, _) :-
 %   known_action(+A): A may be an action of the domain (some prim_action/1
 %   or exog_action/1 clause is about its name and arity; whether A itself
 %   is one is decided later, by value); otherwise A is no program at all.
-%   Asking the declarations with A's most general form also sees through
-%   catch-all clauses (`prim_action(A) :- exog_action(A).`); an error there
+%   A itself is asked first (a guard such as `prim_action(step(N)) :-
+%   integer(N).` needs the argument); then A's most general form, which
+%   sees through catch-all clauses (`prim_action(A) :- exog_action(A).`); an error there
 %   (a body that needs its argument bound) counts as "maybe". Names found
 %   are remembered: final/2 asks this of every action it meets.
 known_action(A) :-
@@ -103,10 +104,12 @@ known_action(A) :-
         functor(A, Name, Arity),
         (   known_functor(Name, Arity)
         ->  true
-        ;   functor(General, Name, Arity),
-            (   declares(prim_action, General)
-            ->  true
-            ;   declares(exog_action, General)
+        ;   (   declares(prim_action, A)
+            ;   declares(exog_action, A)
+            ;   functor(General, Name, Arity),
+                (   declares(prim_action, General)
+                ;   declares(exog_action, General)
+                )
             )
         ->  assertz(known_functor(Name, Arity))
         )
@@ -119,7 +122,7 @@ known_action(A) :-
 declares(Declaration, General) :-
     current_predicate(user:Declaration/1),
     Head =.. [Declaration, General],
-    catch(once(user:Head), _, true).
+    catch(\+ \+ user:Head, _, true).
 
 unknown_program(A) :-
     (   callable(A)

@@ -43,4 +43,10 @@ test(set_unset, [true(H == [unset(door_open), set(door_open)])]) :-
 test(catch_all_declaration, [true(H == [bump])]) :-
     initializeDB, once(trans(bump, [], _, H)).
 
+% A declaration guarded on its argument (toy_domain's
+% prim_action(step(N)) :- integer(N)) declares the action it accepts.
+test(guarded_declaration, [true(H == [step(2)])]) :-
+    initializeDB, once(trans(step(2), [], _, H)).
+
 :- end_tests(unknown_program).
+

@@ -22,11 +22,13 @@ prim_action(open_door).
 prim_action(peek).
 prim_action(go(X)) :- loc(X).
 prim_action(A) :- exog_action(A).
+prim_action(step(N)) :- integer(N).   % guarded on its argument
 
 exog_action(bump).
 exog_action(halt).
 exog_action(abort).
 
+poss(step(_), true).
 poss(a, true).
 poss(b, true).
 poss(c, true).
