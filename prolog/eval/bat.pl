@@ -1,5 +1,6 @@
 :- module(bat,
           [ eval/3,                   % +Cond, +H, ?Bool
+            possibly/2,               % +Cond, +H
             initializeDB/0,
             finalizeDB/0,
             handle_sensing/4,         % +A, +H, +S, -H1
@@ -58,6 +59,7 @@ database too, so rolling never changes what a program does.
     any_fluent_key/0,     % some declaration has a variable head: test every term
     condition_form/3,     % Key, Condition, Form: how an atomic condition is evaluated
     domain_effect/4,      % made from the domain's effect axioms (effect_clauses/0)
+    warned_missing/1,     % a fluent found without a value (warned once)
     initialized/0.
 
 %!  default_roll_policy(-Policy) is det.
@@ -92,6 +94,7 @@ initializeDB :-
     set_flag(bat_last_stop, 0),
     retractall(cached_val(_, _, _, _)),
     retractall(db_general),
+    retractall(warned_missing(_)),
     index_domain,
     effect_clauses,
     index_fluents,
@@ -181,6 +184,14 @@ eval(C, H, B) :-
     ->  ( holds(C, H) -> B = true ; B = false )
     ;   must_be(boolean, B)
     ).
+
+%!  possibly(+Cond, +H) is nondet.
+%
+%   Cond holds at H in some state the projector takes as possible. A
+%   basic action theory knows the state: Cond is true (closed world), as
+%   eval(Cond, H, true). The legacy holds/2 of evalbat.
+possibly(C, H) :-
+    eval(C, H, true).
 
 holds(C, _) :-
     var(C),
@@ -434,19 +445,33 @@ subf_list([T|Ts], [T1|Ts1], H) :-
     subf(T, T1, H),
     subf_list(Ts, Ts1, H).
 
-% A ground fluent with no value at all is an error; an unknown one
-% (forgotten) makes the condition false.
+% A ground fluent with no value at all (no initial value and no action
+% that set it) has none: the condition is false, as both legacy
+% evaluators took it (closed world). A domain author still learns of it:
+% one warning per fluent (missing_value/1). An unknown value (forgotten)
+% makes the condition false too.
 fluent_value(F, V, H) :-
     ground(F),
     !,
     (   value(F, V0, H)
     ->  V0 \== '$unknown',
         V = V0
-    ;   existence_error(fluent_value, F)
+    ;   missing_value(F),
+        fail
     ).
 fluent_value(F, V, H) :-
     has_val(F, V, H),
     V \== '$unknown'.
+
+% missing_value(+F): warn, once per fluent and run, that F has no value.
+missing_value(F) :-
+    (   warned_missing(F)
+    ->  true
+    ;   assertz(warned_missing(F)),
+        print_message(warning,
+                      format("bat: fluent ~q has no value (no initially/2 for it): \c
+                              taken as false", [F]))
+    ).
 
 % fluent(+T): T is a fluent of the domain (without binding T).
 fluent(T) :-

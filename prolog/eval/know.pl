@@ -1,5 +1,6 @@
 :- module(know,
           [ eval/3,                   % +Cond, +H, ?Bool
+            possibly/2,               % +Cond, +H
             initializeDB/0,
             finalizeDB/0,
             handle_sensing/4,         % +A, +H, +S, -H1
@@ -46,9 +47,10 @@ Effects:
     possible for F; the old values stay possible where no clause for A
     and F might apply (C may bind V and the arguments of F).
   - settles(S, Out, F, V, C): after sensing action S with outcome Out
-    (recorded as e(S, Out)), F is known to be V, when C is known.
-  - rejects(S, Out, F, V, C): after e(S, Out), V is no longer possible
-    for F, when C is known. A sensing outcome that would leave a fluent
+    (recorded as e(S, Out)), F is known to be V, when C is known (the
+    first such law applies).
+  - rejects(S, Out, F, V, C): after e(S, Out), a possible value V of F
+    is no longer possible when C, with V bound to that value, is known. A sensing outcome that would leave a fluent
     with no possible value at all contradicts the model; it is ignored
     (the fluent keeps its values), so the agent never believes anything
     vacuously.
@@ -83,6 +85,7 @@ of the run; executed actions, last outcomes and the last action are kept.
     fluent_key/3,         % Name, Arity, sure|check: declared fluents
     any_fluent_key/0,     % some declaration has a variable head
     no_cache/0,           % cache/1 never succeeds
+    warned_missing/1,     % a fluent found without an initial value (warned once)
     initialized/0.
 
 %!  default_roll_policy(-Policy) is det.
@@ -107,6 +110,7 @@ initializeDB :-
     retractall(db_last(_)),
     retractall(cached_pv(_, _)),
     retractall(instances_memo(_, _, _)),
+    retractall(warned_missing(_)),
     index_domain,
     index_fluents,
     roll_policy:update_policy(know),
@@ -211,6 +215,16 @@ eval(C, H, B) :-
         )
     ;   must_be(oneof([true, false, unknown]), B)
     ).
+
+%!  possibly(+Cond, +H) is nondet.
+%
+%   Cond is possibly true at H: it holds in some possible state (binding
+%   its free variables, once per way it holds). The legacy holds/2 of
+%   eval_know, which applications call for a weaker test than know.
+possibly(C, H) :-
+    ensure_initialized,
+    nnf(C, N),
+    ptrue(N, H).
 
 % kholds(+C, +H): C is known at H; instantiates a non-ground C by the
 % instances that are possibly true, keeping those that are known. The
@@ -634,14 +648,28 @@ db_values(F, Vs) :-
         assertz(db_pv(Key, F, Vs))
     ).
 
+% A fluent with no initial value has no possible value (the legacy
+% eval_know took it so): every atom on it is impossible, so what is
+% known about it holds vacuously. A domain author still learns of it:
+% one warning per fluent.
 initial_values(F, Vs) :-
     (   defined(initially/2)
     ->  findall(V, user:initially(F, V), Vs0)
     ;   Vs0 = []
     ),
     (   Vs0 == []
-    ->  existence_error(initial_value, F)
+    ->  missing_value(F),
+        Vs = []
     ;   list_to_set(Vs0, Vs)
+    ).
+
+missing_value(F) :-
+    (   warned_missing(F)
+    ->  true
+    ;   assertz(warned_missing(F)),
+        print_message(warning,
+                      format("know: fluent ~q has no initial value (no initially/2 \c
+                              for it): it has no possible value", [F]))
     ).
 
 % after(+A, +F, +H, -Vs): Vs are the possible values of F after the
@@ -693,31 +721,38 @@ after_outcome(S, Out, F, _, Vs) :-
     !,
     Vs = [Out].
 after_outcome(S, Out, F, H, Vs) :-
-    settled(S, Out, F, H, Settled),
-    Settled \== [],
+    settled(S, Out, F, H, V),
     !,
-    Vs = Settled.
+    Vs = [V].
 after_outcome(S, Out, F, H, Vs) :-
     pvalues(F, Old, H),
-    rejected(S, Out, F, H, Rejected),
-    subtract(Old, Rejected, Left),
+    exclude(rejected(S, Out, F, H), Old, Left),
     (   Left == []
     ->  Vs = Old
-    ;   Vs = Left
+    ;   Left = Vs
     ).
 
-settled(S, Out, F, H, Vs) :-
-    (   defined(settles/5)
-    ->  findall(V, ( user:settles(S, Out, F, V, C), kholds(C, H) ), Vs0),
-        list_to_set(Vs0, Vs)
-    ;   Vs = []
-    ).
+% settled(+S, +Out, +F, +H, -V): the first settles/5 law for e(S, Out)
+% and F whose condition is known at H settles F to V (the legacy
+% eval_know stopped at the first too).
+settled(S, Out, F, H, V) :-
+    defined(settles/5),
+    user:settles(S, Out, F, V0, C),
+    kholds(C, H),
+    ground(V0),
+    !,
+    V = V0.
 
-rejected(S, Out, F, H, Vs) :-
-    (   defined(rejects/5)
-    ->  findall(V, ( user:rejects(S, Out, F, V, C), kholds(C, H) ), Vs)
-    ;   Vs = []
-    ).
+% rejected(+S, +Out, +F, +H, +V): after e(S, Out), the possible value V
+% of F is rejected by a rejects/5 law whose condition is known at H. V is
+% bound before the condition is evaluated: a law such as
+% rejects(smell, 1, locWumpus, Y, neg(adj(locRobot, Y))) speaks of the
+% value (Y) it rejects, as the legacy eval_know read it.
+rejected(S, Out, F, H, V) :-
+    defined(rejects/5),
+    user:rejects(S, Out, F, V, C),
+    kholds(C, H),
+    !.
 
                  /*******************************
                  *      SENSING AND ACTIONS     *

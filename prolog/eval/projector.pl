@@ -2,6 +2,7 @@
           [ set_projector/1,          % +Name
             current_projector/1,      % -Name
             eval/3,                   % +Cond, +H, ?Bool
+            possibly/2,               % +Cond, +H
             initializeDB/0,
             finalizeDB/0,
             handle_sensing/4,         % +A, +H, +S, -H1
@@ -95,6 +96,9 @@ roll_db(H, H1) :-
 
 %!  eval(+Cond, +H, ?Bool) is nondet.
 %   Cond has truth value Bool at history H.
+%!  possibly(+Cond, +H) is nondet.
+%   Cond holds at H in some state the projector takes as possible (for
+%   `bat`: Cond is true; for `know`: Cond is possibly true).
 %!  finalizeDB is det.
 %   Release the projector's database.
 %!  handle_sensing(+A, +H, +S, -H1) is det.
@@ -126,7 +130,7 @@ roll_db(H, H1) :-
 %!  forget_executed(+A) is det.
 %   The rolled database no longer remembers that A was executed.
 
-forwarded([ eval/3, finalizeDB/0, handle_sensing/4, sensing/2, sensed/3,
+forwarded([ eval/3, possibly/2, finalizeDB/0, handle_sensing/4, sensing/2, sensed/3,
             domain/2, getdomain/2, calc_arg/3, before/2, assume/4,
             system_action/1, must_roll/1, can_roll/1, debug_snapshot/2,
             set_roll_policy/1, forget_executed/1 ]).

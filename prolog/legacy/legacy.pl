@@ -20,3 +20,8 @@ changed.
 :- user:use_module(lib/tools).
 :- user:use_module(entry, [indigolog/0, indigolog/1]).
 :- user:use_module(devices, [device_manager/4]).
+
+% gexec/2 meant what each generation's transfinal-ext.pl made of it.
+:- multifile transfinal:legacy_semantics/2.
+transfinal:legacy_semantics(gexec, G) :-
+    legacy_loader:generation(G).

@@ -3,7 +3,9 @@
             component_file/2,         % ?Component, -File
             config_dir/2,             % +Name, -File
             component_loaded/1,       % ?Component
-            loaded_by/2               % ?Component, ?File
+            loaded_by/2,              % ?Component, ?File
+            legacy_library/2,         % +Name, -File
+            generation/1              % -Generation
           ]).
 /** <module> Loading legacy main files unchanged
 
@@ -27,7 +29,7 @@ from the daemon's command line.
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 
-:- dynamic loaded_component/1, loader/2.
+:- dynamic loaded_component/1, loader/2, generation_seen/1.
 
 %!  legacy_component(+Spec, -Component) is semidet.
 %
@@ -116,6 +118,7 @@ config_dir(Name, File) :-
     atom(Name),
     config_name(Name, Component),
     !,
+    note_generation(gen2024),
     component_file(Component, File).
 
 config_name(indigolog,       indigolog).
@@ -134,6 +137,24 @@ config_name(tools,           systemvar).
 config_name(common,          systemvar).
 config_name(systemvar,       systemvar).
 config_name(alpha_star,      alpha_star).
+
+%!  generation(-Generation) is semidet.
+%
+%   The application loaded the legacy system of Generation: `gen2002`
+%   (the 2002-2015 tree, by path) or `gen2024` (the 2024-25 tree, by
+%   dir/2 of its config.pl); the first one named counts. Fails for an
+%   application that loads neither. Where the two systems gave a construct
+%   different meanings (gexec/2), the application gets its own.
+generation(G) :-
+    generation_seen(G0),
+    !,
+    G = G0.
+
+note_generation(G) :-
+    (   generation_seen(_)
+    ->  true
+    ;   assertz(generation_seen(G))
+    ).
 
 %!  component_loaded(?Component) is nondet.
 %
@@ -189,7 +210,28 @@ projector_available(Name) :-
 % application's files (module user; libraries load into their own).
 user:prolog_load_file(user:Spec, _Options) :-
     legacy_component(Spec, Component),
+    note_generation(gen2002),
     load_component(Component).
+
+% The 2002-2015 lib/systemvar.pl made lib/ a library directory, so
+% applications load its libraries as library(Name): ours stand for them.
+user:prolog_load_file(user:library(Name), _Options) :-
+    atom(Name),
+    legacy_library(Name, File),
+    load_files(user:File, [if(not_loaded), silent(true)]).
+
+%!  legacy_library(+Name, -File) is semidet.
+%
+%   library(Name) is a library of the legacy lib/ directory; File is the
+%   file of ours that stands for it.
+legacy_library(Name, File) :-
+    library_file(Name, Relative),
+    module_property(legacy_loader, file(Here)),
+    file_directory_name(Here, Dir),
+    directory_file_path(Dir, Relative, File).
+
+library_file(libgraph,   'lib/libgraph.pl').
+library_file(alpha_star, 'lib/alpha_star.pl').
 
 load_component(Component) :-
     note_loader(Component),
@@ -206,7 +248,8 @@ user:term_expansion((:- Directive), Expanded) :-
     legacy_directive(Directive, Expanded).
 
 legacy_directive(include(Spec), (:- legacy_loader:include_component(Component))) :-
-    legacy_component(Spec, Component).
+    legacy_component(Spec, Component),
+    note_generation(gen2002).
 legacy_directive(initialization(Goal), []) :-
     entry_goal(Goal).
 legacy_directive(initialization(Goal, _When), []) :-
@@ -233,6 +276,11 @@ legacy_source :-
 % system is loaded. Every other warning is printed as usual.
 user:message_hook(discontiguous(_, _), warning, _Lines) :-
     legacy_source.
+
+% An application may define a predicate the legacy evaluators gave it
+% (its own now/1 or domain/2): its definition wins, quietly, as it did
+% when the evaluator's clauses and the application's met in `user`.
+user:message_hook(ignored_weak_import(user, legacy_eval:_), warning, _Lines).
 
                  /*******************************
                  *           dir/2              *

@@ -12,6 +12,7 @@ construct(interrupt(_, _)).
 construct(interrupt(_, _, _)).
 construct(prioritized_interrupts(_)).
 construct(gexec(_, _)).
+construct(gexec_first(_, _, _, _)).
 construct(gexec_run(_, _)).
 construct(goal(_, _, _, _)).
 construct(atomic(_)).
@@ -128,12 +129,63 @@ system_interrupts([ interrupt(haveExecuted(halt), halt_exec),
                     interrupt(haveExecuted(debug), debug_exec)
                   ]).
 
-% gexec(C,E): C is assumed true for E's first step; afterwards E runs
-% while C holds.
-trans_c(gexec(C, E), H, gexec_run(C, E1), H1) :-
+% gexec(C,E), guarded execution. By default (and in the 2002-2015
+% system) C, a fluent, is assumed true for E's first step: the step records
+% e(C, true) in the history (one entry per step: E's own first step,
+% computed under the assumption, follows as the next step), and
+% afterwards E runs while C holds; abort(C) makes C false and so stops
+% it. An application of the 2024-25 system (legacy_semantics/2 says
+% gen2024) gets that system's meaning: every step of E, the first too,
+% needs C to hold, and gexec(C,E) may end once C is false.
+trans_c(gexec(C, E), H, E1, H1) :-
+    (   gexec_semantics(gen2024)
+    ->  holds(C, H),
+        trans(E, H, E2, H1),
+        E1 = gexec(C, E2)
+    ;   assumable(C)
+    ->  assume(C, true, H, H2),
+        trans(E, H2, E2, H3),
+        E1 = gexec_first(C, E, E2, H3),
+        H1 = H2
+    ;   trans(E, H, E2, H1),
+        E1 = gexec_run(C, E2)
+    ).
+final_c(gexec(C, E), H) :-
+    (   gexec_semantics(gen2024)
+    ->  (   \+ holds(C, H)
+        ->  true
+        ;   final(E, H)
+        )
+    ;   final(E, H)
+    ).
+
+% Only a fluent can be assumed (recorded as e(F, true)); a condition
+% that is no fluent is not checked for the first step.
+assumable(C) :-
+    callable(C),
+    member(Decl, [rel_fluent, fun_fluent, prim_fluent]),
+    current_predicate(user:Decl/1),
+    Goal =.. [Decl, C],
+    \+ \+ call(user:Goal),
+    !.
+
+% gexec_first(C, E, E1, H1): E's first step to (E1, H1) was found under
+% the assumption just recorded; it is taken when the history is still
+% the one it was found at, else E steps again from the history at hand.
+trans_c(gexec_first(C, _, E1, H1), H, gexec_run(C, E1), H1) :-
+    first_step_current(H1, H),
+    !.
+trans_c(gexec_first(C, E, _, _), H, gexec_run(C, E1), H1) :-
     trans(E, H, E1, H1).
-final_c(gexec(_, E), H) :-
+final_c(gexec_first(_, E, _, _), H) :-
     final(E, H).
+
+first_step_current(H1, H) :-
+    (   H1 == H
+    ->  true
+    ;   H1 = [_|T],
+        T == H
+    ).
 
 trans_c(gexec_run(C, E), H, gexec_run(C, E1), H1) :-
     holds(C, H),
@@ -143,6 +195,16 @@ final_c(gexec_run(C, E), H) :-
     ->  true
     ;   \+ holds(C, H)
     ).
+
+% legacy_semantics(Construct, Generation): filled by prolog/legacy for an
+% application of a legacy system whose Construct meant something else.
+:- multifile legacy_semantics/2.
+:- dynamic legacy_semantics/2.
+
+gexec_semantics(G) :-
+    legacy_semantics(gexec, G0),
+    !,
+    G = G0.
 
 % goal(S,E,F,R): E until S holds; once F holds (and S does not), R.
 trans_c(goal(S, E, F, R), H, E1, H1) :-

@@ -2,3 +2,6 @@
     eval/eval_bat.pl): indigologd's bat projector, the default.
 */
 :- legacy_loader:note_component(eval_bat).
+% What the evaluator gave the application in user: domain/2, getdomain/2,
+% rdomain/2, holds/2, now/1, currently/2.
+:- use_module('../lib/eval').

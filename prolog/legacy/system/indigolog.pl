@@ -20,3 +20,6 @@ exog_action(A) :- legacy_entry:system_exog_action(A).
 % Main files of the manual's time name their devices load_environment/3.
 load_device(Env, Command, Address) :-
     legacy_devices:environment_device(Env, Command, Address).
+% What the interpreter gave the application in user: domain/2, getdomain/2,
+% rdomain/2, holds/2, now/1, currently/2.
+:- use_module('../lib/eval').

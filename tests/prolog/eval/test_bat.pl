@@ -19,7 +19,9 @@ test(relational) :- holds(holding(box), [pick(box)]), \+ holds(holding(box), [dr
 test(fluent_inside_fluent) :- holds(pos(favourite) = kitchen, [move(r2, kitchen)]).
 test(false_value, [true(B == false)]) :- initializeDB, eval(count = 1, [], B).
 test(nondeterministic_fluent, [all(R == [r1, r2])]) :- holds(pos(R) = base, []).
-test(no_value_is_error, [error(existence_error(fluent_value, mood))]) :- holds(mood = happy, []).
+% A fluent with no value is false (closed world), as the legacy
+% evaluators had it; neg of it holds.
+test(no_value_is_false) :- \+ holds(mood = happy, []), holds(neg(mood = happy), []).
 test(unbound_condition, [error(instantiation_error)]) :- holds(_, []).
 test(plain_goal) :- holds(member(x, [x]), []).
 test(set_unset) :- holds(light_on, [set(light_on)]), \+ holds(light_on, [unset(light_on), set(light_on)]).

@@ -87,7 +87,8 @@ test(unknown_bool, [true(B == unknown)]) :-
 test(goal_over_all_values) :-
     known(treasure > 1, []),
     \+ known(treasure > 2, []).
-test(no_initial_value, [error(existence_error(initial_value, seen(9)))]) :-
+% No initial value: no possible value (the legacy eval_know's reading).
+test(no_initial_value, [fail]) :-
     know:has_val(seen(9), _, []).
 
 :- end_tests(know_initial).
