@@ -58,6 +58,18 @@ user:rejects(peek, 1, treasure, L, and(square(L), neg(near(at, L)))).
 user:rejects(peek, 0, treasure, L, and(square(L), near(at, L))).
 user:settles(peek, _, door, open, false).
 
+% sniff: as peek, but the laws speak only of the value rejected (Y), as
+% the legacy Wumpus domain's smell does: Y is bound before C is asked.
+user:prim_action(sniff).
+user:senses(sniff).
+user:rejects(sniff, 1, treasure, Y, neg(near(at, Y))).
+user:rejects(sniff, 0, treasure, Y, near(at, Y)).
+% ping: two laws settle the dial; the first that applies wins.
+user:prim_action(ping).
+user:senses(ping).
+user:settles(ping, 1, dial, 5, true).
+user:settles(ping, 1, dial, 6, true).
+
 user:proc(here(L), at = L).
 user:proc(treasure_near, some(l, square, and(near(at, l), treasure = l))).
 
@@ -300,3 +312,23 @@ test(projector_dispatches_to_know, [cleanup(projector:set_projector(bat))]) :-
     \+ projector:eval(treasure = 2, [], true).
 
 :- end_tests(know_dispatch).
+
+:- begin_tests(know_value_bound, [setup(reset)]).
+
+% at 2: a sniff (1) keeps the squares next to 2 (3 of 2, 3, 4).
+test(rejects_value_bound, [true(Vs == [3])]) :-
+    pvals(treasure, [e(sniff, 1), sniff, right], Vs).
+% at 1: no sniff (0) rejects 2, the square next to 1.
+test(rejects_value_bound_negative, [true(Vs == [3, 4])]) :-
+    pvals(treasure, [e(sniff, 0), sniff], Vs).
+test(rejects_then_known) :-
+    known(treasure = 4, [e(sniff, 0), sniff, right, e(sniff, 0), sniff]).
+test(rejects_progressed, [true(Vs == [3])]) :-
+    reset,
+    know:roll_db([e(sniff, 1), sniff, right], []),
+    pvals(treasure, [], Vs),
+    reset.
+test(settles_first_law, [true(Vs == [5])]) :-
+    pvals(dial, [e(ping, 1), ping], Vs).
+
+:- end_tests(know_value_bound).
