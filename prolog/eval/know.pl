@@ -245,18 +245,25 @@ known_nnf(N, H) :-
     \+ ptrue(NN, H).
 
 % candidate(+N, +H): binds the free variables of N (in NNF) to values
-% that may make it true: a superset of those that do. Fluents are chosen
-% independently for each atom, and a subformula that has become ground is
-% tried once, so the instances come without repeats for every state.
+% that may make it true: a superset of those that do (an instance that is
+% known holds in every possible state, so in each one the search meets).
+% The subformulas of a conjunction are made true in one state (the
+% fluent values chosen for the first are those of the second): a variable
+% bound by `locWumpus = r` is then tried with the value that bound it,
+% not with every value of the fluent again. A subformula that has become
+% ground is tried once.
 candidate(N, H) :-
+    candidate(N, H, [], _).
+
+candidate(N, H, S0, S) :-
     ground(N),
     !,
-    ptrue(N, H),
+    ptrue(N, H, S0, S),
     !.
-candidate(and(A, B), H) :- !, candidate(A, H), candidate(B, H).
-candidate(or(A, B), H) :- !, ( candidate(A, H) ; candidate(B, H) ).
-candidate(some(V, D, C), H) :- !, instance_in(V, D, C, C1), candidate(C1, H).
-candidate(N, H) :- ptrue(N, H).
+candidate(and(A, B), H, S0, S) :- !, candidate(A, H, S0, S1), candidate(B, H, S1, S).
+candidate(or(A, B), H, S0, S) :- !, ( candidate(A, H, S0, S) ; candidate(B, H, S0, S) ).
+candidate(some(V, D, C), H, S0, S) :- !, instance_in(V, D, C, C1), candidate(C1, H, S0, S).
+candidate(N, H, S0, S) :- ptrue(N, H, S0, S).
 
 known(C, H) :-
     nnf(neg(C), N),
