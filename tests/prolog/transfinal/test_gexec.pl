@@ -51,6 +51,10 @@ test(history_changed_between, [true(H2 == [a, bump, e(door_open, true)])]) :-
     initializeDB,
     once(trans(gexec(door_open, [a, b]), [], E1, H1)),
     once(trans(E1, [bump|H1], _, H2)).
+% Under search (the Delivery robot's search([gexec(startOrder, ...)])):
+% the plan holds the assumption, so a test on the guard later succeeds.
+test(under_search, [true(A == [e(door_open, true), a, b])]) :-
+    online(search([gexec(door_open, [a, ?(door_open), b])]), A).
 % A guard that is no fluent is not assumed, nor checked for the first step.
 test(condition_not_assumed, [true(A == [inc, inc])]) :-
     online(gexec(n < 2, while(true, inc)), A).
