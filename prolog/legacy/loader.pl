@@ -71,7 +71,7 @@ system_file(lib,          eclipse_swi,            systemvar).
 system_file(lib,          utils,                  systemvar).
 system_file(lib,          alpha_star,             alpha_star).
 system_file(interpreters, indigolog,              indigolog).
-system_file(interpreters, indigolog_plain,        indigolog).
+system_file(interpreters, indigolog_plain,        vanilla).
 system_file(interpreters, transfinal,             transfinal).
 system_file(interpreters, 'indigolog-vanilla_swi', vanilla).
 system_file(interpreters, 'indigolog-vanilla',    vanilla).
@@ -122,7 +122,7 @@ config_dir(Name, File) :-
     component_file(Component, File).
 
 config_name(indigolog,       indigolog).
-config_name(indigolog_plain, indigolog).
+config_name(indigolog_plain, vanilla).
 config_name(indigolog_vanilla, vanilla).
 config_name(transfinal,      transfinal).
 config_name(eval_bat,        eval_bat).

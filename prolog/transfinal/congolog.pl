@@ -14,7 +14,6 @@ construct(prioritized_interrupts(_)).
 construct(prioritized_interrupts_simple(_)).
 construct(gexec(_, _)).
 construct(gexec_first(_, _, _, _)).
-construct(gexec_run(_, _)).
 construct(goal(_, _, _, _)).
 construct(atomic(_)).
 construct(sync(_)).
@@ -157,7 +156,7 @@ system_interrupts([ interrupt(haveExecuted(halt), halt_exec),
 % e(C, true) in the history (one entry per step: E's own first step,
 % computed under the assumption, follows as the next step), and
 % afterwards E runs while C holds; abort(C) makes C false and so stops
-% it. An application of the 2024-25 system (legacy_semantics/2 says
+% it (E then runs as gexec2(C, E), extensions.pl). An application of the 2024-25 system (legacy_semantics/2 says
 % gen2024) gets that system's meaning: every step of E, the first too,
 % needs C to hold, and gexec(C,E) may end once C is false.
 trans_c(gexec(C, E), H, E1, H1) :-
@@ -171,7 +170,7 @@ trans_c(gexec(C, E), H, E1, H1) :-
         E1 = gexec_first(C, E, E2, H3),
         H1 = H2
     ;   trans(E, H, E2, H1),
-        E1 = gexec_run(C, E2)
+        E1 = gexec2(C, E2)
     ).
 final_c(gexec(C, E), H) :-
     (   gexec_semantics(gen2024)
@@ -195,10 +194,10 @@ assumable(C) :-
 % gexec_first(C, E, E1, H1): E's first step to (E1, H1) was found under
 % the assumption just recorded; it is taken when the history is still
 % the one it was found at, else E steps again from the history at hand.
-trans_c(gexec_first(C, _, E1, H1), H, gexec_run(C, E1), H1) :-
+trans_c(gexec_first(C, _, E1, H1), H, gexec2(C, E1), H1) :-
     first_step_current(H1, H),
     !.
-trans_c(gexec_first(C, E, _, _), H, gexec_run(C, E1), H1) :-
+trans_c(gexec_first(C, E, _, _), H, gexec2(C, E1), H1) :-
     trans(E, H, E1, H1).
 final_c(gexec_first(_, E, _, _), H) :-
     final(E, H).
@@ -208,15 +207,6 @@ first_step_current(H1, H) :-
     ->  true
     ;   H1 = [_|T],
         T == H
-    ).
-
-trans_c(gexec_run(C, E), H, gexec_run(C, E1), H1) :-
-    holds(C, H),
-    trans(E, H, E1, H1).
-final_c(gexec_run(C, E), H) :-
-    (   final(E, H)
-    ->  true
-    ;   \+ holds(C, H)
     ).
 
 % legacy_semantics(Construct, Generation): filled by prolog/legacy for an

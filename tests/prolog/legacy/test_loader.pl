@@ -84,6 +84,7 @@ test(components_by_path) :-
                             '../../lib/systemvar'-systemvar,
                             'lib/alpha_star'-alpha_star,
                             '../../Interpreters/indigolog-vanilla_swi'-vanilla,
+                            'interpreters/indigolog_plain'-vanilla,
                             '../../Env/dev_managers.pl'-dev_managers,
                             '../../config.pl'-config ]),
            assertion(legacy_component(Spec, C))).
@@ -95,6 +96,12 @@ test(own_files_are_not_components) :-
 test(dir_names_files) :-
     forall(member(Name, [indigolog, eval_bat, eval_know, env_man, dev_managers]),
            ( user:dir(Name, File), assertion(exists_file(File)) )).
+
+% The 2024-25 plain interpreter is the vanilla one: the application's
+% execute/2 and exog_occurs/1 run the actions.
+test(dir_plain_interpreter_is_vanilla) :-
+    user:dir(indigolog_plain, File),
+    assertion(sub_atom(File, _, _, 0, 'vanilla.pl')).
 
 test(dir_unknown_name, [fail]) :-
     user:dir(no_such_component, _).

@@ -38,7 +38,7 @@ test(first_step_then_run, [true(H2 == [a, e(door_open, true)])]) :-
     initializeDB,
     once(trans(gexec(door_open, [a, b]), [], E1, H1)),
     once(trans(E1, H1, E2, H2)),
-    E2 = gexec_run(door_open, _).
+    E2 = gexec2(door_open, _).
 % abort(C) inside makes C false: E stops there, gexec ends.
 test(abort_stops, [true(A-R == [e(door_open, true), a, e(door_open, false)]-final)]) :-
     online(gexec(door_open, [a, abort(door_open), b, c]), A, R).
