@@ -46,6 +46,7 @@ struct Options {
     std::string log_level = "info";
     int exog_port = -1;  // off unless given
     em::ExogServerConfig exog_limits;
+    double exog_idle_timeout = 300;  // seconds; 0: never
 };
 
 void add_options(CLI::App& app, Options& options) {
@@ -107,6 +108,12 @@ void add_options(CLI::App& app, Options& options) {
     app.add_option("--exog-rate", options.exog_limits.lines_per_second,
                    "Lines per second one connection may send (bursts of as many); faster: error "
                    "and close (0: no limit)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str()
+        ->group("Exogenous events");
+    app.add_option("--exog-idle-timeout", options.exog_idle_timeout,
+                   "Seconds a connection to the exogenous port may go without a line before it is "
+                   "told `error idle timeout` and closed (0: never)")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str()
         ->group("Exogenous events");
@@ -215,6 +222,7 @@ int application_em_port() {
 // SIGINT and SIGTERM are taken by one thread with sigwait (blocked everywhere
 // else, before any thread starts), which asks the cycle to stop cleanly.
 std::atomic<cycle::Cycle*> g_running_cycle{nullptr};
+std::atomic<em::EnvironmentManager*> g_environment{nullptr};  // a stop releases an action held by a device
 std::atomic<bool> g_stop_before_run{false};
 
 sigset_t stop_signals() {
@@ -236,6 +244,7 @@ void watch_stop_signals() {
                                     << ": ending the run";
             g_stop_before_run = true;
             if (cycle::Cycle* running = g_running_cycle.load()) running->request_stop();
+            if (em::EnvironmentManager* environment = g_environment.load()) environment->cancel_pending();
         }
     }).detach();
 }
@@ -305,6 +314,7 @@ int run(const Options& options, const char* argv0) {
         em::ExogServerConfig config = options.exog_limits;
         config.line_burst = config.lines_per_second;
         config.port = static_cast<unsigned short>(options.exog_port);
+        config.idle_timeout = std::chrono::milliseconds(static_cast<long>(options.exog_idle_timeout * 1000));
         exog_handler = std::make_unique<cycle::ExogPortHandler>(queue, cycle, prolog::Runtime::prolog_dir());
         exog_server = std::make_unique<em::ExogServer>(config, *exog_handler);
         try {
@@ -315,6 +325,7 @@ int run(const Options& options, const char* argv0) {
         }
     }
     g_running_cycle = &cycle;
+    g_environment = environment.get();
     if (g_stop_before_run) cycle.request_stop();
     int code;
     try {
@@ -327,6 +338,7 @@ int run(const Options& options, const char* argv0) {
         code = kExitFault;
     }
     g_running_cycle = nullptr;
+    g_environment = nullptr;
     if (exog_server) exog_server->stop();
     return code;
 }

@@ -13,6 +13,7 @@ DeviceConnection::DeviceConnection(asio::ip::tcp::socket socket, FrameLimits lim
     boost::system::error_code ec;
     const auto peer = socket_.remote_endpoint(ec);
     label_ = ec ? std::string("unknown peer") : peer.address().to_string() + ":" + std::to_string(peer.port());
+    peer_ = label_;
     socket_.set_option(asio::ip::tcp::no_delay(true), ec);  // one small frame per action: no Nagle delay
     // Device processes started later must not inherit this connection: a
     // dead device would otherwise never show end of file.
@@ -46,14 +47,16 @@ void DeviceConnection::read_more() {
 void DeviceConnection::handle_bytes(std::size_t n) {
     decoder_.feed(std::string_view(read_buffer_.data(), n));
     while (auto event = decoder_.next()) {
+        if (closing_) return;
         if (event->kind == FrameEvent::Kind::bad_frame) {
             ++bad_frames_;
             log::warn("em") << "device " << label_ << ": bad frame dropped (" << event->error
                             << "): " << event->frame.substr(0, 200);
             continue;
         }
+        ++frames_seen_;
         if (handlers_.on_message) handlers_.on_message(shared_from_this(), event->message);
-        if (closed_) return;
+        if (closed_ || closing_) return;
     }
     if (decoder_.failed()) {
         log::error("em") << "device " << label_ << ": closing connection: " << decoder_.failure();
@@ -88,6 +91,7 @@ void DeviceConnection::write_next() {
 }
 
 void DeviceConnection::close(const std::string& reason) {
+    closing_ = true;
     auto self = shared_from_this();
     // Always posted: a caller holding its own lock must not re-enter on_closed.
     asio::post(socket_.get_executor(), [self, reason] { self->closed(reason); });

@@ -8,6 +8,7 @@
 #include <boost/asio.hpp>
 
 #include <array>
+#include <atomic>
 #include <deque>
 #include <functional>
 #include <memory>
@@ -44,6 +45,13 @@ public:
     // For log lines: the device name once bound, else the peer address.
     void set_label(const std::string& label);
     std::string label() const;
+    // The peer's address, as accepted (for the log lines about refusals).
+    const std::string& peer() const { return peer_; }
+    // The framing the peer writes, from its first significant byte; unknown
+    // while it has sent nothing (io thread only).
+    Framing read_framing() const { return decoder_.framing(); }
+    // Frames received and handed on so far (io thread only).
+    long frames_seen() const { return frames_seen_; }
     long bad_frames() const { return bad_frames_; }
 
 private:
@@ -61,8 +69,13 @@ private:
     Framing preferred_ = Framing::legacy_term;
     Framing written_ = Framing::unknown;  // fixed by the first frame sent
     std::string label_;
+    std::string peer_;
+    long frames_seen_ = 0;
     long bad_frames_ = 0;
     bool closed_ = false;
+    // Set by close() on any thread: no more frames are handed on, even those
+    // already read, from the moment the owner decided to close.
+    std::atomic<bool> closing_{false};
 };
 
 }  // namespace indigologd::em

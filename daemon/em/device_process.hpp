@@ -2,6 +2,13 @@
 // One device manager running as a child process: started through /bin/sh
 // (legacy commands are shell lines), in its own process group so that the
 // shell and whatever it starts are stopped together, and always reaped.
+//
+// The child is a small keeper (forked from us, never exec'd) that runs the
+// shell as its own child in the same group. It exists so that the group
+// does not outlive the daemon: the kernel tells the keeper when the thread
+// that started it dies (PR_SET_PDEATHSIG, also after SIGKILL of the
+// daemon), and the keeper then stops the whole group (SIGTERM, a short
+// grace, SIGKILL). Its exit status mirrors the shell's.
 #include <sys/types.h>
 
 #include <chrono>
@@ -13,10 +20,20 @@ namespace indigologd::em {
 
 class DeviceProcess {
 public:
+    // The environment variable that carries the device's one-time secret
+    // (/proc/PID/environ is readable by the owner only; a command line is
+    // readable by every local user).
+    static constexpr const char* kTokenVariable = "INDIGOLOGD_DEVICE_TOKEN";
+
     // Starts `/bin/sh -c command_line`. The child's stdout goes to our
     // stderr (our stdout may carry the trace); its stdin is /dev/null unless
-    // `inherit_stdin`. Throws std::runtime_error when the spawn fails.
-    static std::unique_ptr<DeviceProcess> spawn(const std::string& command_line, bool inherit_stdin);
+    // `inherit_stdin`. A non-empty `token` is put in the child's environment
+    // as kTokenVariable (and an inherited one is removed either way).
+    // Throws std::runtime_error when the spawn fails. The child is tied to
+    // the calling thread's life (PR_SET_PDEATHSIG): call from a thread that
+    // lives as long as the device should.
+    static std::unique_ptr<DeviceProcess> spawn(const std::string& command_line, bool inherit_stdin,
+                                                const std::string& token = {});
 
     ~DeviceProcess();  // stops (without grace) and reaps a child still running
     DeviceProcess(const DeviceProcess&) = delete;

@@ -23,6 +23,11 @@ struct DeviceSpec {
     AddressArgs address_args = AddressArgs::legacy;
     // What the EM writes until the device's own first bytes tell otherwise.
     Framing framing = Framing::legacy_term;
+    // The secret a JSON device must show in its hello to be taken for this
+    // one. Empty: the EM makes a fresh random one at each start and hands it
+    // to the process it spawns (environment variable INDIGOLOGD_DEVICE_TOKEN).
+    // Set it only for a device started elsewhere that has been given it.
+    std::string token = std::string();
 };
 
 // The shell command that starts `spec` with the EM at host:port.

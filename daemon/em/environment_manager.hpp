@@ -1,11 +1,22 @@
 #pragma once
 // The environment manager (manual §3.2): the daemon's hands and eyes. It
-// listens on a loopback port, starts the device managers the application
-// asks for, binds each to the next connection (or to a JSON hello), numbers
-// the actions it is asked to execute, routes each to its device, and waits
-// for the sensing message with that number. Devices' exogenous codes go to
-// the ExogSink it is given. Sockets live on one io_context thread of its
-// own; execute() blocks only its caller.
+// starts the device managers the application asks for, takes their
+// connections on a loopback port, numbers the actions it is asked to
+// execute, routes each to its device, and waits for the sensing message with
+// that number. Devices' exogenous codes go to the ExogSink it is given.
+// Sockets live on one io_context thread of its own; execute() blocks only its
+// caller.
+//
+// Who may connect: only the devices it starts. The port is bound (reserved)
+// from construction but listens only while a device is starting; a
+// connection when none is starting is refused. A device it spawns gets a
+// one-time secret in its environment (INDIGOLOGD_DEVICE_TOKEN); a device
+// whose first frame is JSON must say hello with it, and the hello binds it
+// to the device that holds that secret. A device speaking a term framing
+// (2002-2015, 2024-25), which cannot carry one, is bound to the device
+// being started when it connects: one connection per device started, in its
+// start window. Nothing from a refused connection is an event and it gets no
+// order; a dead device's name is never taken over (its secret dies with it).
 //
 // Routing: device "internal" goes to the internal executor (the embedded
 // device); a device started here goes over TCP; any other name fails with a
@@ -41,7 +52,14 @@ struct EnvironmentManagerConfig {
     std::chrono::milliseconds connect_timeout{10000};
     // At shutdown: how long devices get to close after `terminate`, and
     // their processes after SIGTERM, before SIGKILL.
-    std::chrono::milliseconds terminate_grace{1000};
+    std::chrono::milliseconds terminate_grace{500};
+    // A device connected in a term framing has this long to show its
+    // framing by its first frame before start_device() takes it as a silent
+    // legacy device. A JSON device is taken when its hello shows its secret.
+    std::chrono::milliseconds settle_time{100};
+    // Connections at most kept waiting for a hello beyond the one bound by
+    // start order (a device that connects after an impostor took its slot).
+    std::size_t max_extra_connections = 4;
     FrameLimits limits;
     // Children read our stdin (the simulator asks a person for outcomes).
     bool children_inherit_stdin = false;
@@ -78,14 +96,23 @@ public:
     const std::string& host() const { return config_.host; }
 
     // Starts the device (spec.command through /bin/sh, the EM address on
-    // its command line; or, with no command, calls `launch` if given, which
-    // starts it some other way) and waits until it connects. False, logged,
-    // when it cannot start (`launch` returning false), exits first or does
-    // not connect in time; its actions then fail. Devices are started one
-    // at a time so that connection order binds them unambiguously.
+    // its command line, its secret in its environment; or, with no command,
+    // calls `launch` if given, which starts it some other way) and waits
+    // until it connects. False, logged, when it cannot start (`launch`
+    // returning false), exits first or does not connect in time; its actions
+    // then fail. Devices are started one at a time so that connection order
+    // binds them unambiguously; the port listens only meanwhile.
     bool start_device(const DeviceSpec& spec, const std::function<bool()>& launch = {});
 
     ActionOutcome execute(const ActionOrder& order) override;
+
+    // The run is ending (a signal, a halt): every action waiting for its
+    // outcome fails now and every later one fails at once, whatever the
+    // devices do. Any thread; idempotent. Devices stay up until shutdown().
+    void cancel_pending();
+
+    // True while the port accepts connections (a device is starting).
+    bool listening() const;
 
     // Devices known (started, connected, or dead), by name.
     std::vector<std::string> device_names() const;
@@ -100,11 +127,21 @@ private:
     struct Pending;
 
     void accept_next();
+    void on_accept_failed(const std::string& error);
     void on_accepted(std::shared_ptr<DeviceConnection> connection);
     void on_message(const std::shared_ptr<DeviceConnection>& connection, const Message& message);
     void on_closed(const std::shared_ptr<DeviceConnection>& connection, const std::string& reason);
-    void on_hello(const std::shared_ptr<DeviceConnection>& connection, const std::string& name);
+    void on_hello(const std::shared_ptr<DeviceConnection>& connection, const Message& hello);
+    bool set_listening(bool on);  // from a caller thread: runs on the io thread, waits
+    bool open_listener_io();
+    void close_listener_io();
     void bind_locked(Device& device, const std::shared_ptr<DeviceConnection>& connection);
+    // Refuses the connection (once, with a warning naming its peer) and
+    // gives its device, if it was bound to one, back to its start window or
+    // to death.
+    void refuse_locked(const std::shared_ptr<DeviceConnection>& connection, const std::string& why);
+    void unbind_locked(Device& device, const std::string& why);
+    bool settled_locked(const Device& device) const;
     void mark_dead_locked(Device& device, const std::string& reason);
     Device* device_of_locked(const std::shared_ptr<DeviceConnection>& connection);
     void watch_processes();
@@ -128,6 +165,10 @@ private:
     std::vector<std::shared_ptr<DeviceConnection>> unbound_;
     std::map<long, Pending> pending_;
     long next_number_ = 0;
+    int windows_open_ = 0;  // start_device calls waiting for their device
+    bool listening_ = false;
+    bool listened_before_ = false;
+    bool cancelled_ = false;
     bool shut_down_ = false;
 };
 

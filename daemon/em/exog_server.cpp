@@ -10,9 +10,6 @@ using boost::system::error_code;
 
 namespace {
 constexpr std::string_view kLog = "exog";
-// After an accept error (e.g. out of file descriptors) wait before retrying,
-// instead of spinning on the same error.
-constexpr std::chrono::milliseconds kAcceptRetry{100};
 }  // namespace
 
 ExogServer::ExogServer(ExogServerConfig config, ExogLineHandler& handler)
@@ -58,13 +55,22 @@ void ExogServer::accept_next() {
 void ExogServer::on_accept(const error_code& error, asio::ip::tcp::socket socket) {
     if (error == asio::error::operation_aborted || !acceptor_.is_open()) return;
     if (error) {
-        log::warn(kLog) << "accept failed: " << error.message();
-        accept_retry_.expires_after(kAcceptRetry);
+        // Out of descriptors the same connection fails again at once: wait
+        // (50 ms doubling to 1 s) and say so once in a while, not per try.
+        const AcceptBackoff::Retry retry = backoff_.failed();
+        if (retry.log) {
+            auto line = log::warn(kLog);
+            line << "accept failed: " << error.message() << "; retrying in " << retry.delay.count() << " ms";
+            if (retry.unlogged > 0) line << " (" << retry.unlogged << " more failures since the last line)";
+        }
+        accept_retry_.expires_after(retry.delay);
         accept_retry_.async_wait([this](const error_code& wait_error) {
             if (!wait_error && acceptor_.is_open()) accept_next();
         });
         return;
     }
+    if (const long failures = backoff_.succeeded())
+        log::info(kLog) << "accepting again after " << failures << " failed accept(s)";
     const bool serve = served_count_.load() < config_.max_connections;
     auto session = std::make_shared<ExogSession>(
         std::move(socket), handler_, config_, [this](ExogSession& closed) {

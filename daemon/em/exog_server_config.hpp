@@ -25,6 +25,10 @@ struct ExogServerConfig {
     // remaining input is read and dropped, so that the reply is not lost to
     // a TCP reset.
     std::chrono::milliseconds linger{2000};
+    // A connection that completes no line for this long is told `error idle
+    // timeout` and closed, so that silent clients cannot hold every slot.
+    // Zero: never.
+    std::chrono::milliseconds idle_timeout{300000};
 };
 
 }  // namespace indigologd::em

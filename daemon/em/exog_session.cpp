@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <sstream>
 
 namespace indigologd::em {
 
@@ -28,6 +29,7 @@ ExogSession::ExogSession(asio::ip::tcp::socket socket, ExogLineHandler& handler,
                          const ExogServerConfig& config, ClosedCallback on_closed)
     : socket_(std::move(socket)),
       linger_timer_(socket_.get_executor()),
+      idle_timer_(socket_.get_executor()),
       handler_(handler),
       config_(config),
       on_closed_(std::move(on_closed)),
@@ -37,7 +39,39 @@ ExogSession::ExogSession(asio::ip::tcp::socket socket, ExogLineHandler& handler,
 
 void ExogSession::start() {
     log::debug(kLog) << "connection from " << peer_;
+    last_line_ = std::chrono::steady_clock::now();
+    arm_idle_timer();
     read_more();
+}
+
+// One timer per connection, re-armed only when it fires: a line costs a
+// clock read, not a timer operation.
+void ExogSession::arm_idle_timer() {
+    if (config_.idle_timeout.count() <= 0 || closed_ || closing_) return;
+    idle_timer_.expires_at(last_line_ + config_.idle_timeout);
+    idle_timer_.async_wait([self = shared_from_this()](const error_code& error) {
+        if (!error) self->on_idle_timer();
+    });
+}
+
+void ExogSession::on_idle_timer() {
+    if (closed_ || closing_) return;
+    if (std::chrono::steady_clock::now() - last_line_ < config_.idle_timeout) {
+        arm_idle_timer();
+        return;
+    }
+    const auto seconds = std::chrono::duration_cast<std::chrono::duration<double>>(config_.idle_timeout).count();
+    log::info(kLog) << peer_ << ": no line for " << seconds << " s, closing the connection";
+    if (write_in_flight_) {
+        // It does not even read its replies: nothing more will get through.
+        close();
+        return;
+    }
+    std::ostringstream reply;
+    reply << "error idle timeout (no line for " << seconds << " s)";
+    // Nothing was sent for a while, so closing right after the reply
+    // loses nothing to a reset: no lingering.
+    close_after(reply.str(), false);
 }
 
 void ExogSession::refuse(const std::string& reply) {
@@ -49,6 +83,7 @@ void ExogSession::close() {
     closed_ = true;
     error_code ignored;
     linger_timer_.cancel();
+    idle_timer_.cancel();
     socket_.shutdown(asio::ip::tcp::socket::shutdown_both, ignored);
     socket_.close(ignored);
     log::debug(kLog) << "connection from " << peer_ << " closed";
@@ -95,6 +130,7 @@ void ExogSession::on_read(const error_code& error, std::size_t bytes) {
 
 bool ExogSession::on_line(std::string_view line) {
     if (closing_) return false;
+    last_line_ = chunk_received_;
     if (!rate_.allow(chunk_received_)) {
         log::warn(kLog) << peer_ << ": more than " << config_.lines_per_second
                         << " lines/s, closing the connection";

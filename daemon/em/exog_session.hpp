@@ -47,9 +47,13 @@ private:
     void finish_when_flushed();
     void drain_input();
     bool reply_backlog_full() const;
+    void arm_idle_timer();
+    void on_idle_timer();
 
     boost::asio::ip::tcp::socket socket_;
     boost::asio::steady_timer linger_timer_;
+    boost::asio::steady_timer idle_timer_;
+    std::chrono::steady_clock::time_point last_line_;
     ExogLineHandler& handler_;
     const ExogServerConfig& config_;
     ClosedCallback on_closed_;

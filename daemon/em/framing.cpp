@@ -186,6 +186,13 @@ Decoded decode_json(std::string_view line, const FrameLimits& limits) {
         if (d == j.end() || !d->is_string() || d->get<std::string>().empty())
             return refuse("hello without a \"device\" name");
         m.device = d->get<std::string>();
+        // The one-time secret the EM handed the device it started
+        // (INDIGOLOGD_DEVICE_TOKEN); missing means empty, which the EM refuses.
+        const auto t = j.find("token");
+        if (t != j.end()) {
+            if (!t->is_string()) return refuse("hello with a \"token\" that is not a string");
+            m.token = t->get<std::string>();
+        }
         return accept(std::move(m));
     } else {
         return refuse("unknown message type \"" + type + "\"");
@@ -252,6 +259,7 @@ std::string encode_json(const Message& m) {
             break;
         case MessageType::hello:
             j = {{"type", "hello"}, {"device", m.device}};
+            if (!m.token.empty()) j["token"] = m.token;
             break;
     }
     // Replacement keeps invalid UTF-8 from a device from throwing here.

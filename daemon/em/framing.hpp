@@ -29,6 +29,7 @@ struct Message {
     std::string text;             // execute: code; sensing: outcome; exog: code (term text)
     std::string action;           // sensing in the 2024-25 framing: the action's code, if given
     std::string device;           // hello: device name; term frames: the sender, if any
+    std::string token;            // hello: the secret the EM gave the device it started
 };
 
 struct FrameLimits {

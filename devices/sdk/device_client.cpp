@@ -7,6 +7,7 @@
 #include <netinet/tcp.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <stdexcept>
@@ -27,7 +28,18 @@ std::string as_term(const std::string& text) {
 }  // namespace
 
 DeviceClient::DeviceClient(DeviceOptions options, std::string default_name)
-    : options_(std::move(options)), name_(options_.name.empty() ? std::move(default_name) : options_.name) {}
+    : options_(std::move(options)), name_(options_.name.empty() ? std::move(default_name) : options_.name) {
+    // The secret of the EM that started us, for our hello only: taken out of
+    // the environment so that nothing this device starts inherits it.
+    if (const char* token = std::getenv(kTokenVariable)) {
+        token_ = token;
+        ::unsetenv(kTokenVariable);
+    }
+    // With a secret to show, say hello in JSON unless a framing is forced:
+    // the EM refuses a JSON device without it, and takes a device speaking a
+    // term framing only by the order of connections.
+    if (!token_.empty() && options_.framing == em::Framing::unknown) options_.framing = em::Framing::json_lines;
+}
 
 DeviceClient::~DeviceClient() {
     if (fd_ >= 0) ::close(fd_);
@@ -61,6 +73,7 @@ void DeviceClient::connect() {
         em::Message hello;
         hello.type = em::MessageType::hello;
         hello.device = name_;
+        hello.token = token_;
         send(hello);
     }
 }

@@ -330,20 +330,17 @@ TEST(EnvironmentManager, OversizeFrameClosesTheConnectionAndKillsTheDevice) {
     EXPECT_TRUE(events.has("big died"));
 }
 
-TEST(EnvironmentManager, DeviceStartedElsewhereIsBoundByItsHello) {
+TEST(EnvironmentManager, DeviceStartedElsewhereIsNotTaken) {
+    // Not started by the EM, no secret: the port does not even listen, and
+    // the device gives up; nothing by its name exists.
     EventLog events;
     EnvironmentManager em(quick_config(), nullptr, nullptr, std::ref(events));
     const std::string port = std::to_string(em.port());
     auto visitor = DeviceProcess::spawn(kSimulator + " --json name=visitor default=v port=" + port, false);
-    const auto start = Clock::now();
-    while (!em.device_alive("visitor") && elapsed_ms(start) < 3000) std::this_thread::sleep_for(10ms);
-    ASSERT_TRUE(em.device_alive("visitor"));
-    EXPECT_TRUE(events.has("visitor connected"));
-    EXPECT_EQ(em.execute(order("visitor", "look(1)")).outcome, "v");
-    // A second device saying the same name is refused; the first keeps working.
-    auto twin = DeviceProcess::spawn(kSimulator + " --json name=visitor default=w port=" + port, false);
-    EXPECT_TRUE(twin->wait_exit(3000ms));
-    EXPECT_EQ(em.execute(order("visitor", "look(2)")).outcome, "v");
+    EXPECT_TRUE(visitor->wait_exit(3000ms));
+    EXPECT_FALSE(em.device_alive("visitor"));
+    EXPECT_FALSE(events.has("visitor connected"));
+    EXPECT_TRUE(em.execute(order("visitor", "look(1)")).failed());
 }
 
 TEST(EnvironmentManager, LaunchCallbackStartsADeviceWithoutCommand) {

@@ -263,10 +263,11 @@ TEST_F(ExogServerTest, PeerThatDoesNotReadIsPausedNotBuffered) {
     // 20 MB each way: more than the kernel's socket buffers can hide.
     constexpr int kLines = 20000;
     const std::string line(1000, 'l');
+    std::atomic<bool> sent{false};
     std::thread writer([&] {
         std::string batch;
         for (int i = 0; i < kLines; ++i) batch += line + "\n";
-        client.send(batch);
+        sent = client.send(batch, 10s);
     });
     // Nobody reads for a while: the server must stop reading, not queue.
     std::this_thread::sleep_for(300ms);
@@ -274,8 +275,12 @@ TEST_F(ExogServerTest, PeerThatDoesNotReadIsPausedNotBuffered) {
     EXPECT_LT(served_while_blocked, static_cast<std::size_t>(kLines));
     int replies = 0;
     while (replies < kLines && client.read_line(5s) == "ok " + line) ++replies;
+    // A read that timed out leaves the writer blocked on a server that no
+    // longer reads: unblock it so that the test fails instead of hanging.
+    if (replies < kLines) client.shutdown_both();
     writer.join();
     EXPECT_EQ(replies, kLines);
+    EXPECT_TRUE(sent.load());
 }
 
 TEST_F(ExogServerTest, StopClosesOpenConnections) {

@@ -1,12 +1,13 @@
 #pragma once
-// A plain blocking TCP client with timeouts, for talking to the port as nc
-// would: bytes out, lines back. POSIX sockets so that a test never hangs.
+// A plain TCP client with timeouts on every wait, for talking to a port as
+// nc would: bytes out, lines back. POSIX sockets so that a test never hangs.
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <optional>
 #include <stdexcept>
@@ -35,10 +36,17 @@ public:
         if (fd_ >= 0) ::close(fd_);
     }
 
-    // False when the peer closed (or reset) before everything was sent.
-    bool send(std::string_view bytes) {
+    // False when the peer closed (or reset) before everything was sent, or
+    // when it took in nothing for `timeout` (a send never blocks a test for
+    // ever: a peer that stopped reading makes it fail).
+    bool send(std::string_view bytes, std::chrono::milliseconds timeout = std::chrono::seconds(30)) {
         while (!bytes.empty()) {
-            const ssize_t n = ::send(fd_, bytes.data(), bytes.size(), MSG_NOSIGNAL);
+            pollfd p{fd_, POLLOUT, 0};
+            const int ready = ::poll(&p, 1, static_cast<int>(timeout.count()));
+            if (ready < 0 && errno == EINTR) continue;
+            if (ready <= 0) return false;
+            const ssize_t n = ::send(fd_, bytes.data(), bytes.size(), MSG_NOSIGNAL | MSG_DONTWAIT);
+            if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR)) continue;
             if (n <= 0) return false;
             bytes.remove_prefix(static_cast<std::size_t>(n));
         }
@@ -46,6 +54,9 @@ public:
     }
 
     void shutdown_send() { ::shutdown(fd_, SHUT_WR); }
+    // Both ways, from any thread: a send or read blocked on this client in
+    // another thread returns at once.
+    void shutdown_both() { ::shutdown(fd_, SHUT_RDWR); }
 
     // The next line (without newline), or nothing on timeout or end of stream.
     std::optional<std::string> read_line(std::chrono::milliseconds timeout = std::chrono::seconds(5)) {

@@ -3,7 +3,8 @@
 // serve its execute orders with a handler, report exogenous events, stop on
 // `terminate` or end of file. Speaks the EM's framing by default (the first
 // bytes it gets tell which), or the one the options force; in JSON it first
-// says hello with its name. Blocking sockets: a device manager is a small
+// says hello with its name and the secret the EM gave it. Started by the EM
+// (INDIGOLOGD_DEVICE_TOKEN set) and with no framing forced, it speaks JSON. Blocking sockets: a device manager is a small
 // program and its other inputs (stdin, timers) run on threads of its own.
 #include <functional>
 #include <mutex>
@@ -21,6 +22,10 @@ struct ActionRequest {
 
 class DeviceClient {
 public:
+    // The environment variable in which the EM hands a device it starts its
+    // one-time secret (shown in the JSON hello).
+    static constexpr const char* kTokenVariable = "INDIGOLOGD_DEVICE_TOKEN";
+
     // Returns the outcome as term text; "failed" when the action failed.
     using ExecuteHandler = std::function<std::string(const ActionRequest&)>;
 
@@ -53,6 +58,7 @@ private:
 
     DeviceOptions options_;
     std::string name_;
+    std::string token_;  // from INDIGOLOGD_DEVICE_TOKEN; empty when not started by the EM
     ExecuteHandler handler_;
     std::function<void(const ActionRequest&, const std::string&)> executed_hook_;
     int fd_ = -1;
