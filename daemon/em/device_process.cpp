@@ -6,7 +6,6 @@
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
-#include <time.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -21,20 +20,25 @@ namespace indigologd::em {
 
 namespace {
 
-// Everything between fork and exec runs in a copy of a multi-threaded
-// process: only async-signal-safe calls, and no allocation.
-
-// The signal the kernel sends the keeper when its parent thread dies.
-constexpr int kParentDied = SIGUSR1;
-volatile sig_atomic_t g_parent_died = 0;
-
-void note_parent_died(int) { g_parent_died = 1; }
-
-void sleep_ms(long ms) {
-    timespec t{ms / 1000, (ms % 1000) * 1000000L};
-    while (nanosleep(&t, &t) != 0 && errno == EINTR) {
-    }
-}
+// The device's keeper: a small shell that runs the device's command line as
+// its child, in the group of which it is the leader, and reports its exit
+// status as its own. The kernel sends it SIGUSR1 when the thread that
+// started it dies (PR_SET_PDEATHSIG, kept across exec), SIGKILL of the
+// daemon included; it then stops the whole group: SIGTERM, half a second,
+// SIGKILL. The group's SIGTERM of an orderly stop is for the device: the
+// keeper stays to report how it ended. ($1 is the command line; the
+// device's stdin is the keeper's, not the /dev/null of a background job.)
+constexpr const char* kKeeper =
+    "trap '' TERM\n"
+    "trap 'kill -TERM 0 2>/dev/null; sleep 0.5; kill -KILL 0' USR1\n"
+    "exec 3<&0\n"
+    "(trap - TERM USR1; exec /bin/sh -c \"$1\" <&3 3<&-) &\n"
+    "device=$!\n"
+    "exec 3<&-\n"
+    "while :; do\n"
+    "  wait \"$device\"; status=$?\n"
+    "  kill -0 \"$device\" 2>/dev/null || exit \"$status\"\n"
+    "done\n";
 
 void close_from(int first, int limit) {
 #ifdef SYS_close_range
@@ -43,36 +47,25 @@ void close_from(int first, int limit) {
     for (int fd = first; fd < limit; ++fd) close(fd);
 }
 
-void default_signals() {
+// Between fork and exec, in a copy of a multi-threaded process: only
+// async-signal-safe calls, and no allocation.
+[[noreturn]] void exec_keeper(pid_t parent, const char* const* argv, char* const* envp, bool inherit_stdin,
+                              int fd_limit) {
+    setpgid(0, 0);
+    // Default dispositions and an empty mask: the daemon's signal setup
+    // (SWI-Prolog's handlers, ignored SIGPIPE, blocked SIGINT/SIGTERM) is
+    // not the device's business. Handlers reset at exec by themselves.
     struct sigaction dfl {};
     dfl.sa_handler = SIG_DFL;
     sigemptyset(&dfl.sa_mask);
-    for (int sig = 1; sig < NSIG; ++sig) {
-        if (sig == SIGKILL || sig == SIGSTOP) continue;
-        sigaction(sig, &dfl, nullptr);  // fails harmlessly for the ones that cannot be set
-    }
+    for (int sig = 1; sig < NSIG; ++sig)
+        if (sig != SIGKILL && sig != SIGSTOP) sigaction(sig, &dfl, nullptr);
     sigset_t empty;
     sigemptyset(&empty);
     sigprocmask(SIG_SETMASK, &empty, nullptr);
-}
-
-// The keeper: stops the group when the daemon dies, mirrors the shell's end.
-[[noreturn]] void keeper(pid_t parent, const char* const* argv, char* const* envp, bool inherit_stdin, int fd_limit) {
-    setpgid(0, 0);
-    default_signals();
-    struct sigaction on_death {};
-    on_death.sa_handler = note_parent_died;
-    sigemptyset(&on_death.sa_mask);
-    sigaction(kParentDied, &on_death, nullptr);
-    // The group's SIGTERM (an orderly stop) is for the device: the keeper
-    // stays to report how it ended.
-    struct sigaction ignore {};
-    ignore.sa_handler = SIG_IGN;
-    sigemptyset(&ignore.sa_mask);
-    sigaction(SIGTERM, &ignore, nullptr);
-    prctl(PR_SET_PDEATHSIG, kParentDied);
+    prctl(PR_SET_PDEATHSIG, SIGUSR1);
     // The parent may have died before the line above: then no signal comes.
-    if (getppid() != parent) g_parent_died = 1;
+    if (getppid() != parent) _exit(127);
     if (!inherit_stdin) {
         const int null = open("/dev/null", O_RDONLY);
         if (null >= 0 && null != 0) {
@@ -85,45 +78,8 @@ void default_signals() {
     // connections (a dead device must show end of file), not the listening
     // ports, not the trace file.
     close_from(3, fd_limit);
-
-    const pid_t shell = g_parent_died ? -1 : fork();
-    if (shell == 0) {
-        struct sigaction dfl {};
-        dfl.sa_handler = SIG_DFL;
-        sigemptyset(&dfl.sa_mask);
-        sigaction(SIGTERM, &dfl, nullptr);
-        sigaction(kParentDied, &dfl, nullptr);
-        execve("/bin/sh", const_cast<char* const*>(argv), envp);
-        _exit(127);
-    }
-    if (shell < 0) _exit(127);
-    for (;;) {
-        int status = 0;
-        const pid_t r = waitpid(shell, &status, 0);
-        if (r == shell) {
-            if (WIFEXITED(status)) _exit(WEXITSTATUS(status));
-            const int sig = WIFSIGNALED(status) ? WTERMSIG(status) : SIGKILL;
-            kill(0, SIGKILL == sig ? SIGKILL : SIGTERM);  // what the shell left behind
-            struct sigaction dfl {};
-            dfl.sa_handler = SIG_DFL;
-            sigemptyset(&dfl.sa_mask);
-            sigaction(sig, &dfl, nullptr);
-            kill(getpid(), sig);
-            _exit(128 + sig);
-        }
-        if (r < 0 && errno != EINTR) _exit(127);
-        if (g_parent_died) {
-            // The daemon is gone: nobody will send terminate. SIGTERM to the
-            // group, half a second to go, then SIGKILL (the keeper included).
-            kill(0, SIGTERM);
-            for (int i = 0; i < 50; ++i) {
-                if (waitpid(shell, &status, WNOHANG) == shell) break;
-                sleep_ms(10);
-            }
-            kill(0, SIGKILL);
-            _exit(137);
-        }
-    }
+    execve("/bin/sh", const_cast<char* const*>(argv), envp);
+    _exit(127);
 }
 
 }  // namespace
@@ -131,8 +87,8 @@ void default_signals() {
 std::unique_ptr<DeviceProcess> DeviceProcess::spawn(const std::string& command_line, bool inherit_stdin,
                                                     const std::string& token) {
     // All the memory the child needs is made here, before fork.
-    std::string sh = "/bin/sh", dash_c = "-c", cmd = command_line;
-    const char* argv[] = {sh.c_str(), dash_c.c_str(), cmd.c_str(), nullptr};
+    std::string sh = "/bin/sh", dash_c = "-c", keeper = kKeeper, name = "indigologd-device", cmd = command_line;
+    const char* argv[] = {sh.c_str(), dash_c.c_str(), keeper.c_str(), name.c_str(), cmd.c_str(), nullptr};
     const std::string prefix = std::string(kTokenVariable) + "=";
     std::vector<std::string> env_strings;
     for (char** e = environ; e && *e; ++e)
@@ -150,7 +106,7 @@ std::unique_ptr<DeviceProcess> DeviceProcess::spawn(const std::string& command_l
 
     const pid_t pid = ::fork();
     if (pid < 0) throw std::runtime_error("cannot start `" + command_line + "`: " + std::strerror(errno));
-    if (pid == 0) keeper(parent, argv, envp.data(), inherit_stdin, fd_limit);
+    if (pid == 0) exec_keeper(parent, argv, envp.data(), inherit_stdin, fd_limit);
     // Also here, so that a kill(-pid) right after spawn finds the group.
     ::setpgid(pid, pid);
     return std::unique_ptr<DeviceProcess>(new DeviceProcess(pid));

@@ -3,12 +3,14 @@
 // (legacy commands are shell lines), in its own process group so that the
 // shell and whatever it starts are stopped together, and always reaped.
 //
-// The child is a small keeper (forked from us, never exec'd) that runs the
-// shell as its own child in the same group. It exists so that the group
-// does not outlive the daemon: the kernel tells the keeper when the thread
-// that started it dies (PR_SET_PDEATHSIG, also after SIGKILL of the
-// daemon), and the keeper then stops the whole group (SIGTERM, a short
-// grace, SIGKILL). Its exit status mirrors the shell's.
+// The child is a small keeper shell that runs the command line as its own
+// child in the same group. It exists so that the group does not outlive the
+// daemon: the kernel tells the keeper when the thread that started it dies
+// (PR_SET_PDEATHSIG, also after SIGKILL of the daemon), and the keeper then
+// stops the whole group (SIGTERM, half a second, SIGKILL). Its exit status
+// is the command's (a device killed by signal N shows as status 128+N).
+// Being a background job of the keeper, the device ignores SIGINT and
+// SIGQUIT (POSIX shells do that); it is stopped with SIGTERM and SIGKILL.
 #include <sys/types.h>
 
 #include <chrono>

@@ -2,7 +2,13 @@
 // sockets (a raw client plays the impostor), real device processes.
 #include <gtest/gtest.h>
 
+#include <arpa/inet.h>
+#include <dirent.h>
+#include <netinet/in.h>
 #include <signal.h>
+#include <sys/resource.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -87,6 +93,22 @@ long elapsed_ms(Clock::time_point since) {
 
 std::string temp_path(const std::string& stem) {
     return "/tmp/device_port_test_" + std::to_string(::getpid()) + "_" + stem;
+}
+
+int open_descriptors() {
+    int n = 0;
+    if (DIR* dir = ::opendir("/proc/self/fd")) {
+        while (::readdir(dir)) ++n;
+        ::closedir(dir);
+        n -= 3;  // ".", "..", and the directory's own descriptor
+    }
+    return n;
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
 }
 
 }  // namespace
@@ -300,6 +322,55 @@ TEST(DevicePort, SecretIsInTheEnvironmentNotOnTheCommandLine) {
     EXPECT_EQ(text.substr(0, text.find('|')), "hidden-secret");
     EXPECT_EQ(text.find("hidden-secret", text.find('|')), std::string::npos);
     std::remove(out.c_str());
+}
+
+TEST(DevicePort, AcceptBacksOffOutOfDescriptors) {
+    EnvironmentManager em(config(), nullptr, nullptr);
+    rlimit saved{};
+    ASSERT_EQ(::getrlimit(RLIMIT_NOFILE, &saved), 0);
+    testing::internal::CaptureStderr();
+    pid_t clients = -1;
+    const unsigned short port = em.port();
+    const bool started = em.start_device(spec("lamp", ""), [&] {
+        // Room for one accepted connection, none for the next ones.
+        rlimit low = saved;
+        low.rlim_cur = static_cast<rlim_t>(open_descriptors() + 1);
+        ::setrlimit(RLIMIT_NOFILE, &low);
+        clients = ::fork();
+        if (clients == 0) {
+            ::setrlimit(RLIMIT_NOFILE, &saved);
+            sockaddr_in address{};
+            address.sin_family = AF_INET;
+            address.sin_port = htons(port);
+            address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+            for (int i = 0; i < 3; ++i) {
+                const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+                ::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address);
+            }
+            ::sleep(30);  // killed by the test
+            _exit(0);
+        }
+        std::this_thread::sleep_for(1500ms);
+        ::setrlimit(RLIMIT_NOFILE, &saved);
+        std::this_thread::sleep_for(1200ms);  // the next retry comes within the 1 s ceiling
+        return clients > 0;
+    });
+    ::setrlimit(RLIMIT_NOFILE, &saved);
+    std::this_thread::sleep_for(200ms);
+    const std::string log = testing::internal::GetCapturedStderr();
+    if (clients > 0) {
+        ::kill(clients, SIGKILL);
+        ::waitpid(clients, nullptr, 0);
+    }
+    EXPECT_TRUE(started);
+    const std::size_t failures = count(log, "device port: accept failed");
+    EXPECT_GE(failures, 1u) << log;
+    EXPECT_LE(failures, 3u) << log;  // not one line per try
+    EXPECT_NE(log.find("device port: accepting again after"), std::string::npos) << log;
+    // All three got in at last; the two beyond the one device are refused
+    // at the end of its window.
+    EXPECT_EQ(count(log, "refused: no device is starting any more"), 2u) << log;
+    EXPECT_FALSE(em.listening());
 }
 
 TEST(AcceptBackoff, DoublesToTheCeilingAndLogsRarely) {

@@ -283,6 +283,64 @@ TEST_F(ExogServerTest, PeerThatDoesNotReadIsPausedNotBuffered) {
     EXPECT_TRUE(sent.load());
 }
 
+TEST_F(ExogServerTest, IdleConnectionIsToldAndClosed) {
+    ExogServerConfig config;
+    config.idle_timeout = 300ms;
+    start(config);
+    TestClient idle(server_->port());
+    const auto line = idle.read_line(3s);
+    ASSERT_TRUE(line.has_value());
+    EXPECT_EQ(line->rfind("error idle timeout", 0), 0u) << *line;
+    EXPECT_TRUE(idle.closed_by_peer(2s));
+    EXPECT_TRUE(wait_for_connections(0));
+}
+
+TEST_F(ExogServerTest, ConnectionSendingLinesIsNotIdle) {
+    ExogServerConfig config;
+    config.idle_timeout = 400ms;
+    start(config);
+    TestClient talker(server_->port());
+    for (int i = 0; i < 8; ++i) {  // 1.6 s in all, a line every 200 ms
+        ASSERT_TRUE(talker.send("x\n"));
+        ASSERT_EQ(talker.read_line(), "ok x");
+        std::this_thread::sleep_for(200ms);
+    }
+    // A partial line is not a line: silence after it still counts.
+    ASSERT_TRUE(talker.send("half"));
+    const auto line = talker.read_line(3s);
+    ASSERT_TRUE(line.has_value());
+    EXPECT_EQ(line->rfind("error idle timeout", 0), 0u) << *line;
+}
+
+TEST_F(ExogServerTest, IdleClientsDoNotKeepOthersOut) {
+    ExogServerConfig config;
+    config.max_connections = 2;
+    config.idle_timeout = 500ms;
+    start(config);
+    TestClient first(server_->port()), second(server_->port());
+    EXPECT_TRUE(wait_for_connections(2));
+    {
+        TestClient third(server_->port());
+        EXPECT_EQ(third.read_line(), "error too many connections (at most 2)");
+    }
+    EXPECT_TRUE(first.closed_by_peer(3s));
+    EXPECT_TRUE(second.closed_by_peer(3s));
+    EXPECT_TRUE(wait_for_connections(0));
+    TestClient later(server_->port());
+    ASSERT_TRUE(later.send("in\n"));
+    EXPECT_EQ(later.read_line(), "ok in");
+}
+
+TEST_F(ExogServerTest, IdleTimeoutZeroIsNever) {
+    ExogServerConfig config;
+    config.idle_timeout = 0ms;
+    start(config);
+    TestClient quiet(server_->port());
+    EXPECT_FALSE(quiet.read_line(800ms).has_value());
+    ASSERT_TRUE(quiet.send("still\n"));
+    EXPECT_EQ(quiet.read_line(), "ok still");
+}
+
 TEST_F(ExogServerTest, StopClosesOpenConnections) {
     start();
     TestClient client(server_->port());
