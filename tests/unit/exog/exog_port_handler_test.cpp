@@ -187,7 +187,8 @@ TEST_F(ExogPortHandlerTest, ManyEventsFromSeveralConnectionsKeepTheirOrder) {
                 batch += "e(c" + std::to_string(c) + "-" + std::to_string(i) + ")\n";
             }
             client.send(batch);
-            for (int i = 0; i < kEvents; ++i) client.read_line();
+            for (int i = 0; i < kEvents; ++i)
+                if (!client.read_line()) break;  // one timeout fails the test; 2500 would stall it
         });
     }
     for (auto& t : senders) t.join();

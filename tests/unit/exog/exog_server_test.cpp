@@ -236,6 +236,7 @@ TEST_F(ExogServerTest, ManyConnectionsAtOnceLoseNothing) {
             if (!client.send(batch)) return;
             for (int i = 0; i < kLines; ++i) {
                 const auto line = client.read_line();
+                if (!line) break;  // one timeout fails the test; 500 of them would stall it
                 if (line == "ok c" + std::to_string(c) + "_" + std::to_string(i)) ++replies_ok;
             }
         });
