@@ -559,9 +559,7 @@ bool EnvironmentManager::start_device(const DeviceSpec& spec, const std::functio
         end_window(lock);
         return false;
     }
-    bool launched = true;
     if (spec.command.empty() && launch && !launch()) {
-        launched = false;
         std::unique_lock<std::mutex> lock(mutex_);
         mark_dead_locked(*device, "could not be launched");
         end_window(lock);
@@ -579,8 +577,6 @@ bool EnvironmentManager::start_device(const DeviceSpec& spec, const std::functio
             return false;
         }
     }
-    (void)launched;
-
     std::unique_lock<std::mutex> lock(mutex_);
     const auto deadline = std::chrono::steady_clock::now() + config_.connect_timeout;
     for (;;) {
