@@ -8,11 +8,13 @@
 #include <cerrno>
 #include <cstring>
 #include <future>
+#include <optional>
 #include <stdexcept>
 
 #include "em/accept_backoff.hpp"
 #include "em/device_connection.hpp"
 #include "em/device_process.hpp"
+#include "em/peer_process.hpp"
 #include "log/log.hpp"
 
 namespace indigologd::em {
@@ -30,6 +32,7 @@ struct EnvironmentManager::Device {
     // The one-time secret of this start; cleared once shown, and at death.
     std::string token;
     bool verified = false;     // its connection showed the secret
+    bool own_process = false;  // its connection comes from its own process group
     bool term_framed = false;  // its connection sent a frame in a term framing
     bool in_window = false;    // start_device() is waiting for it
     std::chrono::steady_clock::time_point bound_at{};
@@ -214,10 +217,30 @@ void EnvironmentManager::accept_next() {
         }
         if (const long failures = io_->backoff.succeeded())
             log::info("em") << "device port: accepting again after " << failures << " failed accept(s)";
+        // Who is calling: a process of the device being started, or not? The
+        // kernel's tables tell, for the processes we started ourselves.
+        pid_t group = 0;
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            if (!awaiting_.empty()) {
+                const Device& front = *devices_.at(awaiting_.front());
+                if (front.process) group = front.process->pid();
+            }
+        }
+        std::optional<bool> from_group;
+        if (group > 0) {
+            boost::system::error_code e1, e2;
+            const auto remote = socket.remote_endpoint(e1);
+            const auto local = socket.local_endpoint(e2);
+            if (!e1 && !e2 && remote.address().is_v4())
+                from_group = peer_in_process_group(remote.address().to_string(), remote.port(),
+                                                   local.address().to_string(), local.port(), group);
+        }
         DeviceConnection::Handlers handlers;
         handlers.on_message = [this](const auto& c, const Message& m) { on_message(c, m); };
         handlers.on_closed = [this](const auto& c, const std::string& r) { on_closed(c, r); };
-        on_accepted(std::make_shared<DeviceConnection>(std::move(socket), config_.limits, std::move(handlers)));
+        on_accepted(std::make_shared<DeviceConnection>(std::move(socket), config_.limits, std::move(handlers)), group,
+                    from_group);
         accept_next();
     });
 }
@@ -242,7 +265,8 @@ void EnvironmentManager::on_accept_failed(const std::string& error) {
     });
 }
 
-void EnvironmentManager::on_accepted(std::shared_ptr<DeviceConnection> connection) {
+void EnvironmentManager::on_accepted(std::shared_ptr<DeviceConnection> connection, pid_t group,
+                                     std::optional<bool> from_group) {
     {
         std::lock_guard<std::mutex> lock(mutex_);
         if (shut_down_) {
@@ -253,10 +277,18 @@ void EnvironmentManager::on_accepted(std::shared_ptr<DeviceConnection> connectio
             refuse_locked(connection, "no device of ours is starting");
             return;
         }
-        if (!awaiting_.empty()) {
-            Device& device = *devices_.at(awaiting_.front());
+        Device* front = awaiting_.empty() ? nullptr : devices_.at(awaiting_.front()).get();
+        const bool same_group = front && front->process && front->process->pid() == group;
+        if (front && same_group && from_group == false) {
+            // Not the device we started: only its secret could make it so.
+            log::warn("em") << "device port: connection from " << connection->peer()
+                            << " is not from the processes of device " << front->spec.name
+                            << " (starting): not taken for it";
+        }
+        if (front && !(same_group && from_group == false)) {
             awaiting_.erase(awaiting_.begin());
-            bind_locked(device, connection);
+            bind_locked(*front, connection);
+            front->own_process = same_group && from_group == true;
         } else if (unbound_.size() < config_.max_extra_connections) {
             // Maybe the device itself, after someone else took its slot by
             // connecting first: its hello will tell.
@@ -281,6 +313,7 @@ void EnvironmentManager::refuse_locked(const std::shared_ptr<DeviceConnection>& 
 void EnvironmentManager::unbind_locked(Device& device, const std::string& why) {
     device.connection.reset();
     device.verified = false;
+    device.own_process = false;
     device.term_framed = false;
     if (device.status != Device::Status::connected) return;
     if (device.in_window) {
@@ -298,6 +331,7 @@ void EnvironmentManager::bind_locked(Device& device, const std::shared_ptr<Devic
     device.status = Device::Status::connected;
     device.death.clear();
     device.verified = false;
+    device.own_process = false;
     device.term_framed = false;
     device.bound_at = std::chrono::steady_clock::now();
     connection->prefer_framing(device.spec.framing);
@@ -309,7 +343,7 @@ void EnvironmentManager::bind_locked(Device& device, const std::shared_ptr<Devic
 }
 
 bool EnvironmentManager::settled_locked(const Device& device) const {
-    return device.verified || device.term_framed ||
+    return device.verified || device.term_framed || device.own_process ||
            std::chrono::steady_clock::now() - device.bound_at >= config_.settle_time;
 }
 

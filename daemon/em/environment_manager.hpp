@@ -15,7 +15,8 @@
 // to the device that holds that secret. A device speaking a term framing
 // (2002-2015, 2024-25), which cannot carry one, is bound to the device
 // being started when it connects: one connection per device started, in its
-// start window. Nothing from a refused connection is an event and it gets no
+// start window, and (Linux) only if the kernel's socket tables show that one
+// of the device's own processes holds the other end. Nothing from a refused connection is an event and it gets no
 // order; a dead device's name is never taken over (its secret dies with it).
 //
 // Routing: device "internal" goes to the internal executor (the embedded
@@ -28,6 +29,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -128,7 +130,10 @@ private:
 
     void accept_next();
     void on_accept_failed(const std::string& error);
-    void on_accepted(std::shared_ptr<DeviceConnection> connection);
+    // `group`: the process group of the device being started (0: none we
+    // spawned); `from_group`: whether the connection comes from it (nullopt:
+    // cannot tell).
+    void on_accepted(std::shared_ptr<DeviceConnection> connection, pid_t group, std::optional<bool> from_group);
     void on_message(const std::shared_ptr<DeviceConnection>& connection, const Message& message);
     void on_closed(const std::shared_ptr<DeviceConnection>& connection, const std::string& reason);
     void on_hello(const std::shared_ptr<DeviceConnection>& connection, const Message& hello);

@@ -224,6 +224,33 @@ TEST(DevicePort, SecondLegacyConnectionBeyondTheCountIsRefused) {
     EXPECT_TRUE(sink.codes().empty());
 }
 
+TEST(DevicePort, LegacyImpostorInTheWindowIsNotTakenForTheSpawnedDevice) {
+    // The device started speaks the 2002-2015 framing (no secret), but is
+    // slow to connect; a stranger connects first, silent as a legacy device.
+    Sink sink;
+    EnvironmentManagerConfig c = config();
+    EnvironmentManager em(c, nullptr, &sink);
+    bool started = false;
+    std::thread starter([&] {
+        started = em.start_device(spec("old", "sleep 0.6; exec " + kSimulator + " framing=legacy default=real"));
+    });
+    const auto t0 = Clock::now();
+    while (!em.listening() && elapsed_ms(t0) < 3000) std::this_thread::sleep_for(5ms);
+    ASSERT_TRUE(em.listening());
+    TestClient impostor(em.port());
+    starter.join();  // bounded by the connect timeout
+    EXPECT_TRUE(started);
+    EXPECT_TRUE(impostor.closed_by_peer(2s));
+    EXPECT_EQ(em.execute(order("old", "look(1)")).outcome, "real");
+    EXPECT_TRUE(sink.codes().empty());
+}
+
+TEST(DevicePort, SpawnedLegacyDeviceIsTakenWithoutWaiting) {
+    EnvironmentManager em(config(), nullptr, nullptr);
+    ASSERT_TRUE(em.start_device(spec("old", kSimulator + " framing=legacy default=1")));
+    EXPECT_EQ(em.execute(order("old", "look(1)")).outcome, "1");
+}
+
 TEST(DevicePort, DeadDeviceNameIsNeverTakenOver) {
     const std::string pidfile = temp_path("pid");
     Sink sink;
