@@ -279,6 +279,9 @@ int run(const Options& options, const char* argv0) {
 
     cycle::ExogQueue queue;
     std::unique_ptr<em::EnvironmentManager> environment;
+    struct ForgetEnvironment {  // before the EM goes, on every return
+        ~ForgetEnvironment() { g_environment = nullptr; }
+    } forget_environment;
     try {
         em::EnvironmentManagerConfig em_config;
         const int asked_port = options.em_port >= 0 ? -1 : application_em_port();
@@ -299,6 +302,7 @@ int run(const Options& options, const char* argv0) {
             em_config.port = 0;
             environment = std::make_unique<em::EnvironmentManager>(em_config, &internal, &queue, device_event);
         }
+        g_environment = environment.get();  // a signal now also cuts a device's start short
         start_devices(*environment, options.devices);
     } catch (const std::exception& error) {
         log::error("em") << error.what();
@@ -325,7 +329,6 @@ int run(const Options& options, const char* argv0) {
         }
     }
     g_running_cycle = &cycle;
-    g_environment = environment.get();
     if (g_stop_before_run) cycle.request_stop();
     int code;
     try {
@@ -338,7 +341,6 @@ int run(const Options& options, const char* argv0) {
         code = kExitFault;
     }
     g_running_cycle = nullptr;
-    g_environment = nullptr;
     if (exog_server) exog_server->stop();
     return code;
 }

@@ -616,6 +616,7 @@ bool EnvironmentManager::start_device(const DeviceSpec& spec, const std::functio
     for (;;) {
         if (device->status != Device::Status::starting && device->status != Device::Status::connected) break;
         if (device->status == Device::Status::connected && settled_locked(*device)) break;
+        if (cancelled_) break;  // the run ends before it starts
         const auto now = std::chrono::steady_clock::now();
         if (now >= deadline) break;
         auto wake = deadline;
@@ -625,7 +626,9 @@ bool EnvironmentManager::start_device(const DeviceSpec& spec, const std::functio
     const bool connected = device->status == Device::Status::connected;
     DeviceProcess* to_stop = nullptr;
     if (device->status == Device::Status::starting) {
-        mark_dead_locked(*device, "did not connect within " + std::to_string(config_.connect_timeout.count()) + " ms");
+        mark_dead_locked(*device, cancelled_ ? std::string("the run ended before it connected")
+                                             : "did not connect within " +
+                                                   std::to_string(config_.connect_timeout.count()) + " ms");
         to_stop = device->process.get();
     }
     end_window(lock);
@@ -722,7 +725,7 @@ bool EnvironmentManager::device_alive(const std::string& name) const {
 void EnvironmentManager::cancel_pending() {
     {
         std::lock_guard<std::mutex> lock(mutex_);
-        cancelled_ = true;
+        cancelled_ = true;  // also ends the wait of a device starting now
         for (auto& [number, pending] : pending_) {
             if (pending.done) continue;
             pending.done = true;

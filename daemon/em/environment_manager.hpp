@@ -110,7 +110,8 @@ public:
 
     // The run is ending (a signal, a halt): every action waiting for its
     // outcome fails now and every later one fails at once, whatever the
-    // devices do. Any thread; idempotent. Devices stay up until shutdown().
+    // devices do; a start_device() waiting for its device returns now, and
+    // later ones fail. Any thread; idempotent. Devices stay up until shutdown().
     void cancel_pending();
 
     // True while the port accepts connections (a device is starting).
