@@ -32,8 +32,9 @@ public:
     // `inherit_stdin`. A non-empty `token` is put in the child's environment
     // as kTokenVariable (and an inherited one is removed either way).
     // Throws std::runtime_error when the spawn fails. The child is tied to
-    // the calling thread's life (PR_SET_PDEATHSIG): call from a thread that
-    // lives as long as the device should.
+    // the calling thread's life (PR_SET_PDEATHSIG: the kernel signals it when
+    // that thread ends, not only the process): call from a thread that lives
+    // as long as the device should (the EM uses its own io thread).
     static std::unique_ptr<DeviceProcess> spawn(const std::string& command_line, bool inherit_stdin,
                                                 const std::string& token = {});
 

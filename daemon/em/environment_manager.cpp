@@ -601,7 +601,23 @@ bool EnvironmentManager::start_device(const DeviceSpec& spec, const std::functio
     }
     if (!spec.command.empty()) {
         try {
-            auto process = DeviceProcess::spawn(command, config_.children_inherit_stdin, token);
+            // Forked on the EM's own thread, which lives until the devices
+            // are stopped: the kernel ties a device's life to the thread
+            // that started it (PR_SET_PDEATHSIG), and a caller's thread may
+            // be gone long before.
+            auto spawned = std::make_shared<std::promise<std::unique_ptr<DeviceProcess>>>();
+            auto future = spawned->get_future();
+            const bool inherit = config_.children_inherit_stdin;
+            asio::post(io_->context, [spawned, command, inherit, token] {
+                try {
+                    spawned->set_value(DeviceProcess::spawn(command, inherit, token));
+                } catch (...) {
+                    spawned->set_exception(std::current_exception());
+                }
+            });
+            if (future.wait_for(std::chrono::seconds(10)) != std::future_status::ready)
+                throw std::runtime_error("cannot start `" + command + "`: the environment manager is stopping");
+            auto process = future.get();
             std::lock_guard<std::mutex> lock(mutex_);
             device->process = std::move(process);
         } catch (const std::exception& e) {
