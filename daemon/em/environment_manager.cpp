@@ -315,6 +315,11 @@ void EnvironmentManager::unbind_locked(Device& device, const std::string& why) {
     device.verified = false;
     device.own_process = false;
     device.term_framed = false;
+    if (device.status == Device::Status::terminating) {
+        device.status = Device::Status::terminated;  // nothing left to wait for
+        changed_.notify_all();
+        return;
+    }
     if (device.status != Device::Status::connected) return;
     if (device.in_window) {
         device.status = Device::Status::starting;
@@ -430,7 +435,9 @@ void EnvironmentManager::on_hello(const std::shared_ptr<DeviceConnection>& conne
         return;
     }
     if (shut_down_) {
-        refuse_locked(connection, "the environment manager is shutting down");
+        // Too late to matter: a device of ours is being told to terminate,
+        // anyone else is refused.
+        if (!bound) refuse_locked(connection, "the environment manager is shutting down");
         return;
     }
     Device* owner = nullptr;
@@ -788,7 +795,7 @@ void EnvironmentManager::shutdown() {
                 if (device->status != Device::Status::terminating) continue;
                 log::warn("em") << "device " << name << " did not close after terminate: closing it";
                 unresponsive.push_back(name);
-                device->connection->close("terminate not honoured in time");
+                if (device->connection) device->connection->close("terminate not honoured in time");
             }
         }
     }
