@@ -16,7 +16,7 @@ try_impostor() {  # PORT -> 0 when the port took the connection
 }
 
 for with_devices in no yes; do
-  port=$(( 22000 + RANDOM % 20000 ))
+  port=$(( 10000 + RANDOM % 20000 ))  # below the ephemeral range (32768-)
   trace="$E2E_TMP/$with_devices.jsonl" log="$E2E_TMP/$with_devices.log"
   devices=()
   [ $with_devices = yes ] && devices=(--device "sim=$BUILD_DIR/indigolog-simulator default=ok delay_ms=200")
