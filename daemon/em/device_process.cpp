@@ -2,51 +2,113 @@
 
 #include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
 #include <thread>
+#include <vector>
 
 extern char** environ;
 
 namespace indigologd::em {
 
-std::unique_ptr<DeviceProcess> DeviceProcess::spawn(const std::string& command_line, bool inherit_stdin) {
-    posix_spawn_file_actions_t actions;
-    posix_spawnattr_t attr;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawnattr_init(&attr);
-    if (!inherit_stdin) posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_adddup2(&actions, 2, 1);
-#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 34))
+namespace {
+
+// The device's keeper: a small shell that runs the device's command line as
+// its child, in the group of which it is the leader, and reports its exit
+// status as its own. The kernel sends it SIGUSR1 when the thread that
+// started it dies (PR_SET_PDEATHSIG, kept across exec), SIGKILL of the
+// daemon included; it then stops the whole group: SIGTERM, half a second,
+// SIGKILL. The group's SIGTERM of an orderly stop is for the device: the
+// keeper stays to report how it ended. ($1 is the command line; the
+// device's stdin is the keeper's, not the /dev/null of a background job.)
+constexpr const char* kKeeper =
+    "trap '' TERM\n"
+    "trap 'kill -TERM 0 2>/dev/null; sleep 0.5; kill -KILL 0' USR1\n"
+    "exec 3<&0\n"
+    "(trap - TERM USR1; exec /bin/sh -c \"$1\" <&3 3<&-) &\n"
+    "device=$!\n"
+    "exec 3<&-\n"
+    "while :; do\n"
+    "  wait \"$device\"; status=$?\n"
+    "  kill -0 \"$device\" 2>/dev/null || exit \"$status\"\n"
+    "done\n";
+
+void close_from(int first, int limit) {
+#ifdef SYS_close_range
+    if (syscall(SYS_close_range, first, ~0U, 0) == 0) return;
+#endif
+    for (int fd = first; fd < limit; ++fd) close(fd);
+}
+
+// Between fork and exec, in a copy of a multi-threaded process: only
+// async-signal-safe calls, and no allocation.
+[[noreturn]] void exec_keeper(pid_t parent, const char* const* argv, char* const* envp, bool inherit_stdin,
+                              int fd_limit) {
+    setpgid(0, 0);
+    // Default dispositions and an empty mask: the daemon's signal setup
+    // (SWI-Prolog's handlers, ignored SIGPIPE, blocked SIGINT/SIGTERM) is
+    // not the device's business. Handlers reset at exec by themselves.
+    struct sigaction dfl {};
+    dfl.sa_handler = SIG_DFL;
+    sigemptyset(&dfl.sa_mask);
+    for (int sig = 1; sig < NSIG; ++sig)
+        if (sig != SIGKILL && sig != SIGSTOP) sigaction(sig, &dfl, nullptr);
+    sigset_t empty;
+    sigemptyset(&empty);
+    sigprocmask(SIG_SETMASK, &empty, nullptr);
+    prctl(PR_SET_PDEATHSIG, SIGUSR1);
+    // The parent may have died before the line above: then no signal comes.
+    if (getppid() != parent) _exit(127);
+    if (!inherit_stdin) {
+        const int null = open("/dev/null", O_RDONLY);
+        if (null >= 0 && null != 0) {
+            dup2(null, 0);
+            close(null);
+        }
+    }
+    dup2(2, 1);
     // Nothing else of ours reaches the device: not the other devices'
     // connections (a dead device must show end of file), not the listening
     // ports, not the trace file.
-    posix_spawn_file_actions_addclosefrom_np(&actions, 3);
-#endif
-    // Own process group (pgid = pid), default dispositions and an empty mask:
-    // the daemon's signal setup (SWI-Prolog's, ignored SIGPIPE) is not the
-    // device's business.
-    sigset_t defaults, empty;
-    sigemptyset(&empty);
-    sigemptyset(&defaults);
-    for (int sig : {SIGPIPE, SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGCHLD, SIGUSR1, SIGUSR2})
-        sigaddset(&defaults, sig);
-    posix_spawnattr_setpgroup(&attr, 0);
-    posix_spawnattr_setsigdefault(&attr, &defaults);
-    posix_spawnattr_setsigmask(&attr, &empty);
-    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
+    close_from(3, fd_limit);
+    execve("/bin/sh", const_cast<char* const*>(argv), envp);
+    _exit(127);
+}
 
-    std::string sh = "/bin/sh", dash_c = "-c", cmd = command_line;
-    char* argv[] = {sh.data(), dash_c.data(), cmd.data(), nullptr};
-    pid_t pid = 0;
-    const int rc = posix_spawn(&pid, "/bin/sh", &actions, &attr, argv, environ);
-    posix_spawn_file_actions_destroy(&actions);
-    posix_spawnattr_destroy(&attr);
-    if (rc != 0) throw std::runtime_error("cannot start `" + command_line + "`: " + std::strerror(rc));
+}  // namespace
+
+std::unique_ptr<DeviceProcess> DeviceProcess::spawn(const std::string& command_line, bool inherit_stdin,
+                                                    const std::string& token) {
+    // All the memory the child needs is made here, before fork.
+    std::string sh = "/bin/sh", dash_c = "-c", keeper = kKeeper, name = "indigologd-device", cmd = command_line;
+    const char* argv[] = {sh.c_str(), dash_c.c_str(), keeper.c_str(), name.c_str(), cmd.c_str(), nullptr};
+    const std::string prefix = std::string(kTokenVariable) + "=";
+    std::vector<std::string> env_strings;
+    for (char** e = environ; e && *e; ++e)
+        if (std::strncmp(*e, prefix.c_str(), prefix.size()) != 0) env_strings.emplace_back(*e);
+    if (!token.empty()) env_strings.push_back(prefix + token);
+    std::vector<char*> envp;
+    for (auto& s : env_strings) envp.push_back(s.data());
+    envp.push_back(nullptr);
+    rlimit files{};
+    const int fd_limit = ::getrlimit(RLIMIT_NOFILE, &files) == 0 && files.rlim_cur != RLIM_INFINITY &&
+                                 files.rlim_cur < 1048576
+                             ? static_cast<int>(files.rlim_cur)
+                             : 65536;
+    const pid_t parent = ::getpid();
+
+    const pid_t pid = ::fork();
+    if (pid < 0) throw std::runtime_error("cannot start `" + command_line + "`: " + std::strerror(errno));
+    if (pid == 0) exec_keeper(parent, argv, envp.data(), inherit_stdin, fd_limit);
+    // Also here, so that a kill(-pid) right after spawn finds the group.
+    ::setpgid(pid, pid);
     return std::unique_ptr<DeviceProcess>(new DeviceProcess(pid));
 }
 
@@ -94,7 +156,7 @@ bool DeviceProcess::wait_exit(std::chrono::milliseconds limit) {
 void DeviceProcess::stop(std::chrono::milliseconds grace) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (poll_locked()) {
-        ::kill(-pid_, SIGKILL);  // the shell is gone; leftovers in its group are not ours to keep
+        ::kill(-pid_, SIGKILL);  // the keeper is gone; leftovers in its group are not ours to keep
         return;
     }
     if (grace.count() > 0) {

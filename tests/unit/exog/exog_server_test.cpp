@@ -236,6 +236,7 @@ TEST_F(ExogServerTest, ManyConnectionsAtOnceLoseNothing) {
             if (!client.send(batch)) return;
             for (int i = 0; i < kLines; ++i) {
                 const auto line = client.read_line();
+                if (!line) break;  // one timeout fails the test; 500 of them would stall it
                 if (line == "ok c" + std::to_string(c) + "_" + std::to_string(i)) ++replies_ok;
             }
         });
@@ -263,10 +264,11 @@ TEST_F(ExogServerTest, PeerThatDoesNotReadIsPausedNotBuffered) {
     // 20 MB each way: more than the kernel's socket buffers can hide.
     constexpr int kLines = 20000;
     const std::string line(1000, 'l');
+    std::atomic<bool> sent{false};
     std::thread writer([&] {
         std::string batch;
         for (int i = 0; i < kLines; ++i) batch += line + "\n";
-        client.send(batch);
+        sent = client.send(batch, 10s);
     });
     // Nobody reads for a while: the server must stop reading, not queue.
     std::this_thread::sleep_for(300ms);
@@ -274,8 +276,70 @@ TEST_F(ExogServerTest, PeerThatDoesNotReadIsPausedNotBuffered) {
     EXPECT_LT(served_while_blocked, static_cast<std::size_t>(kLines));
     int replies = 0;
     while (replies < kLines && client.read_line(5s) == "ok " + line) ++replies;
+    // A read that timed out leaves the writer blocked on a server that no
+    // longer reads: unblock it so that the test fails instead of hanging.
+    if (replies < kLines) client.shutdown_both();
     writer.join();
     EXPECT_EQ(replies, kLines);
+    EXPECT_TRUE(sent.load());
+}
+
+TEST_F(ExogServerTest, IdleConnectionIsToldAndClosed) {
+    ExogServerConfig config;
+    config.idle_timeout = 300ms;
+    start(config);
+    TestClient idle(server_->port());
+    const auto line = idle.read_line(3s);
+    ASSERT_TRUE(line.has_value());
+    EXPECT_EQ(line->rfind("error idle timeout", 0), 0u) << *line;
+    EXPECT_TRUE(idle.closed_by_peer(2s));
+    EXPECT_TRUE(wait_for_connections(0));
+}
+
+TEST_F(ExogServerTest, ConnectionSendingLinesIsNotIdle) {
+    ExogServerConfig config;
+    config.idle_timeout = 400ms;
+    start(config);
+    TestClient talker(server_->port());
+    for (int i = 0; i < 8; ++i) {  // 1.6 s in all, a line every 200 ms
+        ASSERT_TRUE(talker.send("x\n"));
+        ASSERT_EQ(talker.read_line(), "ok x");
+        std::this_thread::sleep_for(200ms);
+    }
+    // A partial line is not a line: silence after it still counts.
+    ASSERT_TRUE(talker.send("half"));
+    const auto line = talker.read_line(3s);
+    ASSERT_TRUE(line.has_value());
+    EXPECT_EQ(line->rfind("error idle timeout", 0), 0u) << *line;
+}
+
+TEST_F(ExogServerTest, IdleClientsDoNotKeepOthersOut) {
+    ExogServerConfig config;
+    config.max_connections = 2;
+    config.idle_timeout = 500ms;
+    start(config);
+    TestClient first(server_->port()), second(server_->port());
+    EXPECT_TRUE(wait_for_connections(2));
+    {
+        TestClient third(server_->port());
+        EXPECT_EQ(third.read_line(), "error too many connections (at most 2)");
+    }
+    EXPECT_TRUE(first.closed_by_peer(3s));
+    EXPECT_TRUE(second.closed_by_peer(3s));
+    EXPECT_TRUE(wait_for_connections(0));
+    TestClient later(server_->port());
+    ASSERT_TRUE(later.send("in\n"));
+    EXPECT_EQ(later.read_line(), "ok in");
+}
+
+TEST_F(ExogServerTest, IdleTimeoutZeroIsNever) {
+    ExogServerConfig config;
+    config.idle_timeout = 0ms;
+    start(config);
+    TestClient quiet(server_->port());
+    EXPECT_FALSE(quiet.read_line(800ms).has_value());
+    ASSERT_TRUE(quiet.send("still\n"));
+    EXPECT_EQ(quiet.read_line(), "ok still");
 }
 
 TEST_F(ExogServerTest, StopClosesOpenConnections) {
