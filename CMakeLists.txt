@@ -9,6 +9,15 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
+# CI's second build (scripts/test-asan.sh, in build-asan/): everything under
+# AddressSanitizer and UndefinedBehaviorSanitizer; an undefined behaviour is
+# an error, not a warning. Benchmarks are not built then.
+option(INDIGOLOGD_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(INDIGOLOGD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(SWIPL CONFIG REQUIRED)          # swipl::libswipl
 find_package(Boost 1.74 REQUIRED)            # header-only Asio
 find_package(nlohmann_json 3.10 REQUIRED)

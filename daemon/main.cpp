@@ -7,8 +7,10 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <iostream>
+#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -30,6 +32,7 @@ namespace {
 
 using namespace indigologd;
 
+constexpr int kExitFailed = 1;  // the program failed (or called halt(N), N != 0)
 constexpr int kExitUsage = 2;  // bad usage or load error
 constexpr int kExitFault = 3;  // runtime fault
 
@@ -212,32 +215,123 @@ int application_em_port() {
     return 0;
 }
 
-// SIGINT and SIGTERM are taken by one thread with sigwait (blocked everywhere
-// else, before any thread starts), which asks the cycle to stop cleanly.
-std::atomic<cycle::Cycle*> g_running_cycle{nullptr};
-std::atomic<bool> g_stop_before_run{false};
+// Signals are taken by one thread with sigwait (blocked everywhere else,
+// before any thread starts; device processes get the defaults back):
+//   SIGINT, SIGTERM  end the run cleanly (status `halted`, exit 0);
+//   SIGHUP           reopens the trace file (logrotate), the run goes on;
+//   SIGUSR1          writes a status snapshot to the log and the trace;
+//   SIGPIPE          ignored: a closed stdout is a trace write error (exit 3).
+// What they act on is published here, under a lock, for as long as it lives.
+// The lock is recursive: a trace record written under it may fail and call
+// the trace's failure hook, which takes it again.
+struct SignalTargets {
+    std::recursive_mutex mutex;
+    cycle::Cycle* cycle = nullptr;
+    trace::TraceWriter* trace = nullptr;
+    bool stop_before_run = false;  // a stop signal came while loading
+    bool run_ended = false;
+};
+SignalTargets g_targets;
 
-sigset_t stop_signals() {
+// halt/0 or halt/1 called by the application during the run (daemon_halt/1).
+struct HaltRequest {
+    bool requested = false;
+    long status = 0;
+};
+HaltRequest g_halt;  // under g_targets.mutex
+
+sigset_t handled_signals() {
     sigset_t set;
     sigemptyset(&set);
-    sigaddset(&set, SIGINT);
-    sigaddset(&set, SIGTERM);
+    for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGUSR1}) sigaddset(&set, sig);
     return set;
 }
 
-void watch_stop_signals() {
-    sigset_t set = stop_signals();
+const char* signal_name(int sig) {
+    switch (sig) {
+        case SIGINT: return "SIGINT";
+        case SIGTERM: return "SIGTERM";
+        case SIGHUP: return "SIGHUP";
+        case SIGUSR1: return "SIGUSR1";
+    }
+    return "a signal";
+}
+
+// Ends the run as soon as the cycle can (any thread; takes the lock).
+void stop_run(const std::string& reason) {
+    std::lock_guard<std::recursive_mutex> lock(g_targets.mutex);
+    if (g_targets.trace) g_targets.trace->set_end_reason(reason);
+    if (g_targets.cycle) g_targets.cycle->request_stop();
+    else g_targets.stop_before_run = true;
+}
+
+// SIGUSR1: what the cycle is doing, to the log and (a `status` record) the trace.
+void write_status_snapshot() {
+    std::lock_guard<std::recursive_mutex> lock(g_targets.mutex);
+    if (!g_targets.cycle) {
+        log::info("status") << (g_targets.run_ended ? "the run has ended" : "loading the application: no run yet");
+        return;
+    }
+    const cycle::CycleStatus status = g_targets.cycle->status();
+    const char* doing = status.paused ? "paused" : status.waiting ? "waiting for an exogenous action"
+                        : status.computing_step ? "computing a step" : "acting";
+    std::string last;
+    for (const std::string& action : status.last_actions) last += (last.empty() ? "" : ", ") + action;
+    log::info("status") << status.history_length << " actions in the history, " << status.pending_events
+                        << " events pending, " << doing << "; last: " << (last.empty() ? "none" : last);
+    if (g_targets.trace)
+        g_targets.trace->record("status", {{"term", "status"},
+                                           {"history_length", status.history_length},
+                                           {"pending_events", status.pending_events},
+                                           {"computing_step", status.computing_step},
+                                           {"paused", status.paused},
+                                           {"waiting", status.waiting},
+                                           {"last_actions", status.last_actions}});
+}
+
+void watch_signals() {
+    // A write to a closed pipe or socket returns EPIPE instead of killing the
+    // daemon: the trace writer and the ports report it.
+    std::signal(SIGPIPE, SIG_IGN);
+    sigset_t set = handled_signals();
     pthread_sigmask(SIG_BLOCK, &set, nullptr);
     std::thread([set] {
         for (;;) {
             int sig = 0;
             if (sigwait(&set, &sig) != 0) continue;
-            log::info("indigologd") << "received " << (sig == SIGINT ? "SIGINT" : "SIGTERM")
-                                    << ": ending the run";
-            g_stop_before_run = true;
-            if (cycle::Cycle* running = g_running_cycle.load()) running->request_stop();
+            if (sig == SIGHUP) {
+                std::lock_guard<std::recursive_mutex> lock(g_targets.mutex);
+                log::info("indigologd") << "received SIGHUP: "
+                                        << (g_targets.trace ? g_targets.trace->reopen() : "no trace open yet");
+            } else if (sig == SIGUSR1) {
+                log::info("indigologd") << "received SIGUSR1: status snapshot";
+                write_status_snapshot();
+            } else {
+                log::info("indigologd") << "received " << signal_name(sig) << ": ending the run";
+                stop_run(signal_name(sig));
+            }
         }
     }).detach();
+}
+
+// indigologd:daemon_halt(+Status): the application called halt/0 or
+// halt(Status) (prolog/daemon/halt.pl). During the run: ends it cleanly, as
+// `halted`, and is true; otherwise (loading, after the run) it fails and the
+// Prolog side decides.
+foreign_t pl_daemon_halt(term_t status_term) {
+    std::lock_guard<std::recursive_mutex> lock(g_targets.mutex);
+    if (!g_targets.cycle) return FALSE;
+    long status = 0;
+    const bool known = PL_get_long(status_term, &status);
+    if (!g_halt.requested) {
+        g_halt.requested = true;
+        g_halt.status = known ? status : 0;
+        const std::string call = known ? "halt(" + std::to_string(status) + ")" : "halt";
+        log::warn("indigologd") << "the application called " << call << ": ending the run";
+        if (g_targets.trace) g_targets.trace->set_end_reason(call + " called by the application");
+    }
+    g_targets.cycle->request_stop();
+    return TRUE;
 }
 
 int run(const Options& options, const char* argv0) {
@@ -247,6 +341,7 @@ int run(const Options& options, const char* argv0) {
 
     try {
         prolog::Runtime::initialize(argv0);
+        PL_register_foreign_in_module("indigologd", "daemon_halt", 1, reinterpret_cast<pl_function_t>(pl_daemon_halt), 0);
         if (!options.projector.empty()) call_projector("set_projector", options.projector);
         prolog::Runtime::load_user_files(options.files);
         if (!options.roll.empty()) call_projector("set_roll_policy", roll_policy_term(options.roll));
@@ -297,6 +392,8 @@ int run(const Options& options, const char* argv0) {
     }
     cycle::Cycle cycle(*environment, *trace, queue);
     cycle.on_finished([&environment] { environment->shutdown(); });
+    // A trace that cannot be written ends the run (exit 3, below).
+    trace->on_failure([] { stop_run("the trace cannot be written"); });
     // The port's handler reads lines with Prolog on the port's own thread; both
     // go before the cycle's run returns, so that Prolog is never used after it.
     std::unique_ptr<cycle::ExogPortHandler> exog_handler;
@@ -314,8 +411,12 @@ int run(const Options& options, const char* argv0) {
             return kExitUsage;
         }
     }
-    g_running_cycle = &cycle;
-    if (g_stop_before_run) cycle.request_stop();
+    {
+        std::lock_guard<std::recursive_mutex> lock(g_targets.mutex);
+        g_targets.cycle = &cycle;
+        g_targets.trace = trace.get();
+        if (g_targets.stop_before_run) cycle.request_stop();
+    }
     int code;
     try {
         code = cycle::exit_code(cycle.run(options.cycle));
@@ -326,8 +427,19 @@ int run(const Options& options, const char* argv0) {
         log::error("indigologd") << error.what();
         code = kExitFault;
     }
-    g_running_cycle = nullptr;
+    {
+        std::lock_guard<std::recursive_mutex> lock(g_targets.mutex);
+        g_targets.cycle = nullptr;
+        g_targets.trace = nullptr;
+        g_targets.run_ended = true;
+        // halt(N), N other than 0: the program ended itself saying it failed.
+        if (code == 0 && g_halt.requested && g_halt.status != 0) code = kExitFailed;
+    }
     if (exog_server) exog_server->stop();
+    if (trace->failed()) {
+        log::error("indigologd") << "the run ended because " << trace->failure();
+        code = kExitFault;
+    }
     return code;
 }
 
@@ -336,6 +448,16 @@ int run(const Options& options, const char* argv0) {
 int main(int argc, char** argv) {
     CLI::App app{"indigologd: runs IndiGolog agent programs online against devices"};
     app.set_version_flag("--version", std::string("indigologd ") + INDIGOLOGD_VERSION);
+    app.footer(
+        "Signals: SIGINT, SIGTERM end the run cleanly (devices terminated, the trace's end record "
+        "with status halted and the signal as reason, exit 0); SIGHUP reopens the trace file "
+        "(after logrotate moved it; the run goes on); SIGUSR1 writes a status snapshot to the log "
+        "and a `status` record to the trace; SIGPIPE is ignored.\n"
+        "halt/0 or halt(0) called by the application ends the run the same way (halted, exit 0); "
+        "halt(N), N not 0, exits 1.\n"
+        "Exit codes: 0 the program finished or was stopped (signal, halt, the port's halt); "
+        "1 the program failed; 2 bad usage or a load error; 3 a runtime fault, including a trace "
+        "that cannot be written (full disk, closed stdout).");
     Options options;
     add_options(app, options);
     try {
@@ -344,7 +466,7 @@ int main(int argc, char** argv) {
         int code = app.exit(error);
         return code == 0 ? 0 : kExitUsage;
     }
-    watch_stop_signals();
+    watch_signals();
     int code = run(options, argv[0]);
     std::fflush(stdout);
     if (prolog::Runtime::initialized()) PL_cleanup(code);

@@ -42,6 +42,7 @@ foreach(script ${E2E_SCRIPTS})
       ENVIRONMENT "INDIGOLOGD=${CMAKE_BINARY_DIR}/indigologd;BUILD_DIR=${CMAKE_BINARY_DIR};SOURCE_DIR=${CMAKE_SOURCE_DIR}")
 endforeach()
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+# Benchmarks measure the optimised build only: not under the sanitizers.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt AND NOT INDIGOLOGD_SANITIZE)
   add_subdirectory(bench)
 endif()

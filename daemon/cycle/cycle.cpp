@@ -57,8 +57,15 @@ RunStatus Cycle::run(const CycleOptions& options) {
         while (iterate(status)) {
         }
     } catch (const PrologError& error) {
-        log::error("cycle") << "runtime fault: " << error.what();
-        status = RunStatus::error;
+        // A stop request unwinds whatever Prolog was doing (halt/0 called by
+        // the application throws out of its goal): the run was stopped.
+        if (stop_requested()) {
+            log::debug("cycle") << "stopped in Prolog: " << error.what();
+            status = RunStatus::halted;
+        } else {
+            log::error("cycle") << "runtime fault: " << error.what();
+            status = RunStatus::error;
+        }
     } catch (const std::exception& error) {
         log::error("cycle") << "runtime fault: " << error.what();
         status = RunStatus::error;
@@ -114,7 +121,9 @@ bool Cycle::iterate(RunStatus& status) {
             status = RunStatus::final;
             return false;
         case StepKind::failed:
-            status = RunStatus::failed;
+            // Stopped during the step (Prolog's halt reached from a module
+            // is cancelled and fails where it was called): not a failure.
+            status = stop_requested() ? RunStatus::halted : RunStatus::failed;
             return false;
         case StepKind::interrupted:
             return true;  // same configuration; the events enter the history next

@@ -1,18 +1,22 @@
 #include "trace/trace_writer.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <ctime>
 #include <stdexcept>
 
+#include "log/log.hpp"
+
 namespace indigologd::trace {
 
-TraceWriter::TraceWriter(const std::string& path) {
+TraceWriter::TraceWriter(const std::string& path) : path_(path), name_(path == "-" ? "stdout" : path) {
     if (path.empty()) return;
     if (path == "-") {
         out_ = stdout;
         return;
     }
     out_ = std::fopen(path.c_str(), "a");
-    if (!out_) throw std::runtime_error("cannot open trace file " + path);
+    if (!out_) throw std::runtime_error("cannot open trace file " + path + ": " + std::strerror(errno));
     owns_ = true;
 }
 
@@ -35,16 +39,60 @@ std::string TraceWriter::iso8601(std::chrono::system_clock::time_point when) {
 
 void TraceWriter::record(const std::string& kind, nlohmann::ordered_json fields) {
     if (!out_) return;
+    std::function<void()> hook;
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (ended_ || failed_) return;
+        nlohmann::ordered_json line = {{"seq", ++seq_},
+                                       {"time", iso8601(std::chrono::system_clock::now())},
+                                       {"kind", kind}};
+        for (auto& [key, value] : fields.items()) line[key] = value;
+        // Term texts come from Prolog and the network: never let a bad byte stop the trace.
+        std::string text = line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+        text += '\n';
+        if (kind == "end") ended_ = true;
+        errno = 0;
+        // Flushed per record: a reader follows the run, and a write error
+        // (full disk, closed pipe) shows at the record that met it.
+        if (std::fwrite(text.data(), 1, text.size(), out_) != text.size() || std::fflush(out_) != 0) {
+            fail_locked(errno);
+            hook = on_failure_;
+        }
+    }
+    if (hook) hook();
+}
+
+void TraceWriter::fail_locked(int error) {
+    failure_ = "cannot write the trace " + name_ + ": " + (error ? std::strerror(error) : "write error");
+    failed_ = true;
+    log::error("trace") << failure_;
+}
+
+void TraceWriter::set_end_reason(const std::string& reason) {
     std::lock_guard<std::mutex> lock(mutex_);
-    nlohmann::ordered_json line = {{"seq", ++seq_},
-                           {"time", iso8601(std::chrono::system_clock::now())},
-                           {"kind", kind}};
-    for (auto& [key, value] : fields.items()) line[key] = value;
-    // Term texts come from Prolog and the network: never let a bad byte stop the trace.
-    std::string text = line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-    text += '\n';
-    std::fwrite(text.data(), 1, text.size(), out_);
-    std::fflush(out_);
+    if (end_reason_.empty()) end_reason_ = reason;
+}
+
+void TraceWriter::on_failure(std::function<void()> hook) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    on_failure_ = std::move(hook);
+}
+
+std::string TraceWriter::failure() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return failure_;
+}
+
+std::string TraceWriter::reopen() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!out_) return "no trace to reopen";
+    if (!owns_) return "the trace goes to stdout: nothing to reopen";
+    if (ended_ || failed_) return "the trace is closed: nothing to reopen";
+    std::FILE* fresh = std::fopen(path_.c_str(), "a");
+    if (!fresh) return "cannot reopen the trace " + path_ + " (" + std::strerror(errno) + "): writing on to the old file";
+    std::fclose(out_);
+    out_ = fresh;
+    return "reopened the trace " + path_;
 }
 
 void TraceWriter::action(const std::string& term, const std::string& device, long number,
@@ -68,7 +116,13 @@ void TraceWriter::device(const std::string& name, const std::string& event) {
 }
 
 void TraceWriter::end(const std::string& program, const std::string& status, long history_length) {
-    record("end", {{"term", program}, {"status", status}, {"history_length", history_length}});
+    if (!out_) return;
+    nlohmann::ordered_json fields = {{"term", program}, {"status", status}, {"history_length", history_length}};
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (!end_reason_.empty()) fields["reason"] = end_reason_;
+    }
+    record("end", std::move(fields));
 }
 
 }  // namespace indigologd::trace

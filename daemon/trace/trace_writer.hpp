@@ -3,8 +3,15 @@
 // a monotonic sequence number (PROTOCOL.md §3). Every action executed, every
 // sensing outcome, every exogenous event and the end of the run are written
 // as they happen, so a tool can follow (`tail -f`) or replay a run.
+//
+// A trace that cannot be written (a full disk, /dev/full, a closed pipe on
+// stdout) is a fault of the run: the first failed write or flush marks the
+// writer failed, logs an error naming the trace, and calls the failure hook
+// (the daemon ends the run there and exits 3); later records are dropped.
+#include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -16,6 +23,7 @@ namespace indigologd::trace {
 class TraceWriter {
 public:
     // path "-" writes to stdout; an empty path keeps no trace (every call is a no-op).
+    // Throws std::runtime_error when the file cannot be opened.
     explicit TraceWriter(const std::string& path);
     TraceWriter(const TraceWriter&) = delete;
     TraceWriter& operator=(const TraceWriter&) = delete;
@@ -29,17 +37,49 @@ public:
               std::chrono::system_clock::time_point arrived);
     void system(const std::string& term);
     void device(const std::string& name, const std::string& event);
+    // The last record: nothing is written after it. It carries the reason
+    // given to set_end_reason, if any.
     void end(const std::string& program, const std::string& status, long history_length);
     // Any other kind of record (e.g. a debug snapshot), with its own fields.
     void record(const std::string& kind, nlohmann::ordered_json fields);
 
+    // Why the run ends, when it is not its program's own end (a signal, halt/0
+    // called by the application): the `reason` of the end record. The first
+    // reason given is kept.
+    void set_end_reason(const std::string& reason);
+
+    // Any thread. Called once, outside the writer's lock, on the first write
+    // that fails.
+    void on_failure(std::function<void()> hook);
+    bool failed() const { return failed_.load(); }
+    // "cannot write the trace FILE: REASON" once failed(), else empty.
+    std::string failure() const;
+
+    // Closes the trace file and opens its path again, appending (SIGHUP: after
+    // logrotate moved the file, the trace goes on in a new file of that name).
+    // Returns what was done, for the log. On stdout or without a trace: nothing.
+    // When the path cannot be opened, the old file is kept (nothing is lost).
+    std::string reopen();
+
+    // "FILE" or "stdout".
+    const std::string& name() const { return name_; }
+
     static std::string iso8601(std::chrono::system_clock::time_point when);
 
 private:
-    std::mutex mutex_;
+    void fail_locked(int error);
+
+    mutable std::mutex mutex_;
     std::FILE* out_ = nullptr;
     bool owns_ = false;
+    bool ended_ = false;
     long seq_ = 0;
+    std::string path_;
+    std::string name_;
+    std::string end_reason_;
+    std::string failure_;
+    std::atomic<bool> failed_{false};
+    std::function<void()> on_failure_;
 };
 
 }  // namespace indigologd::trace

@@ -122,3 +122,39 @@ TEST(Cli, SigtermEndsAWaitingRunCleanly) {
     std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     EXPECT_NE(content.find(R"j("status":"halted")j"), std::string::npos) << content;
 }
+
+TEST(Cli, HelpDocumentsSignalsAndExitCodes) {
+    Result help = run("--help");
+    EXPECT_EQ(help.code, 0);
+    for (const char* text : {"SIGTERM", "SIGHUP", "SIGUSR1", "SIGPIPE", "Exit codes", "halt(N)"})
+        EXPECT_NE(help.output.find(text), std::string::npos) << text << " not in:\n" << help.output;
+}
+
+TEST(Cli, HaltInAConditionEndsTheRunAsHalted) {
+    Result r = run(kData + "tiny_domain.pl --program '[step, stop, go_home]' --trace -");
+    EXPECT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("called halt(0): ending the run"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(R"j("kind":"end","term":)j"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(R"j("status":"halted","history_length":1,"reason":"halt(0) called by the application")j"),
+              std::string::npos)
+        << r.output;
+    EXPECT_EQ(r.output.find(R"j("term":"go_home")j"), std::string::npos) << r.output;
+}
+
+TEST(Cli, HaltWithANonZeroStatusExitsOne) {
+    Result r = run(kData + "tiny_domain.pl --program '[step, stop_with(2)]' --trace -");
+    EXPECT_EQ(r.code, 1) << r.output;
+    EXPECT_NE(r.output.find(R"j("reason":"halt(2) called by the application")j"), std::string::npos) << r.output;
+}
+
+TEST(Cli, UnwritableTraceIsARuntimeFaultNamingTheTrace) {
+    Result r = run(kData + "tiny_domain.pl --trace /dev/full");
+    EXPECT_EQ(r.code, 3) << r.output;
+    EXPECT_NE(r.output.find("cannot write the trace /dev/full"), std::string::npos) << r.output;
+}
+
+TEST(Cli, UnopenableTraceIsBadUsage) {
+    Result r = run(kData + "tiny_domain.pl --trace /no/such/dir/trace.jsonl");
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("/no/such/dir/trace.jsonl"), std::string::npos) << r.output;
+}

@@ -15,3 +15,9 @@ proc(main, mainControl(1)).
 proc(mainControl(1), [step, go_home]).
 proc(mainControl(2), [go_home]).
 proc(control(twice), [step, step]).
+
+% halt/0 and halt/1 in a precondition (the lifecycle tests).
+prim_action(stop).
+prim_action(stop_with(_)).
+poss(stop, halt).
+poss(stop_with(N), halt(N)).

@@ -1,0 +1,129 @@
+// The trace writer on real files: records, the end record last, reopening
+// after the file was moved (SIGHUP), and write errors (/dev/full).
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "trace/trace_writer.hpp"
+
+namespace {
+
+using indigologd::trace::TraceWriter;
+
+std::string slurp(const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+int lines(const std::string& text) {
+    int n = 0;
+    for (char c : text) n += c == '\n';
+    return n;
+}
+
+class TraceWriterTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = std::string(TEST_BINARY_DIR) + "/trace_writer_test." + std::to_string(::getpid());
+        std::remove((dir_ + ".jsonl").c_str());
+        std::remove((dir_ + ".jsonl.1").c_str());
+        path_ = dir_ + ".jsonl";
+    }
+    void TearDown() override {
+        std::remove(path_.c_str());
+        std::remove((path_ + ".1").c_str());
+    }
+    std::string dir_, path_;
+};
+
+TEST_F(TraceWriterTest, NothingIsWrittenAfterTheEndRecord) {
+    {
+        TraceWriter trace(path_);
+        trace.system("wait");
+        trace.set_end_reason("SIGTERM");
+        trace.set_end_reason("second reason, ignored");
+        trace.end("[]", "halted", 3);
+        trace.system("late");
+        trace.record("status", {{"term", "status"}});
+        EXPECT_FALSE(trace.failed());
+    }
+    const std::string text = slurp(path_);
+    EXPECT_EQ(lines(text), 2) << text;
+    EXPECT_NE(text.find(R"j("kind":"end","term":"[]","status":"halted","history_length":3,"reason":"SIGTERM")j"),
+              std::string::npos)
+        << text;
+    EXPECT_EQ(text.find("late"), std::string::npos) << text;
+}
+
+TEST_F(TraceWriterTest, ReopenGoesOnInANewFileOfTheSameName) {
+    TraceWriter trace(path_);
+    trace.system("first");
+    ASSERT_EQ(std::rename(path_.c_str(), (path_ + ".1").c_str()), 0);
+    EXPECT_EQ(trace.reopen(), "reopened the trace " + path_);
+    trace.system("second");
+    trace.end("[]", "final", 0);
+    const std::string old_file = slurp(path_ + ".1"), new_file = slurp(path_);
+    EXPECT_NE(old_file.find("first"), std::string::npos) << old_file;
+    EXPECT_EQ(old_file.find("second"), std::string::npos) << old_file;
+    EXPECT_NE(new_file.find(R"j("seq":2,)j"), std::string::npos) << new_file;  // the numbering goes on
+    EXPECT_NE(new_file.find("second"), std::string::npos) << new_file;
+    EXPECT_NE(new_file.find(R"j("kind":"end")j"), std::string::npos) << new_file;
+}
+
+TEST_F(TraceWriterTest, ReopenOfAPathThatCannotBeOpenedKeepsTheOldFile) {
+    // A file in a directory that goes away: the new open fails.
+    const std::string sub = dir_ + ".d";
+    ASSERT_EQ(::mkdir(sub.c_str(), 0700), 0);
+    const std::string inner = sub + "/trace.jsonl";
+    {
+        TraceWriter trace(inner);
+        trace.system("first");
+        ASSERT_EQ(std::rename(inner.c_str(), path_.c_str()), 0);
+        ASSERT_EQ(::rmdir(sub.c_str()), 0);
+        EXPECT_NE(trace.reopen().find("writing on to the old file"), std::string::npos);
+        trace.system("second");
+        EXPECT_FALSE(trace.failed());
+    }
+    const std::string text = slurp(path_);
+    EXPECT_NE(text.find("second"), std::string::npos) << text;
+}
+
+TEST_F(TraceWriterTest, ReopenWithoutAFileDoesNothing) {
+    TraceWriter none("");
+    EXPECT_EQ(none.reopen(), "no trace to reopen");
+    TraceWriter out("-");
+    EXPECT_EQ(out.name(), "stdout");
+    EXPECT_NE(out.reopen().find("stdout"), std::string::npos);
+}
+
+TEST(TraceWriterFailure, AWriteErrorIsReportedOnceAndLaterRecordsAreDropped) {
+    TraceWriter trace("/dev/full");
+    std::atomic<int> calls{0};
+    trace.on_failure([&] { ++calls; });
+    EXPECT_FALSE(trace.failed());
+    trace.system("wait");
+    EXPECT_TRUE(trace.failed());
+    EXPECT_EQ(trace.failure(), "cannot write the trace /dev/full: No space left on device");
+    trace.system("again");
+    trace.end("[]", "halted", 0);
+    EXPECT_EQ(calls.load(), 1);
+}
+
+TEST(TraceWriterFailure, AFileThatCannotBeOpenedThrowsNamingIt) {
+    try {
+        TraceWriter trace("/no/such/dir/trace.jsonl");
+        FAIL() << "no exception";
+    } catch (const std::runtime_error& error) {
+        EXPECT_NE(std::string(error.what()).find("/no/such/dir/trace.jsonl"), std::string::npos) << error.what();
+    }
+}
+
+}  // namespace
