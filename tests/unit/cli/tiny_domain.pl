@@ -5,9 +5,13 @@ initially(door, closed).
 prim_action(step).
 prim_action(go_home).
 prim_action(peek).
+prim_action(stop).            % its precondition calls halt/0
+prim_action(stop_with(_)).    % halt/1
 poss(step, true).
 poss(go_home, true).
 poss(peek, true).
+poss(stop, halt).
+poss(stop_with(N), halt(N)).
 senses(peek, door).
 
 proc(main, mainControl(N)) :- controller(N), !.
@@ -15,9 +19,3 @@ proc(main, mainControl(1)).
 proc(mainControl(1), [step, go_home]).
 proc(mainControl(2), [go_home]).
 proc(control(twice), [step, step]).
-
-% halt/0 and halt/1 in a precondition (the lifecycle tests).
-prim_action(stop).
-prim_action(stop_with(_)).
-poss(stop, halt).
-poss(stop_with(N), halt(N)).
