@@ -22,4 +22,4 @@ if [ ! -f build-asan/CMakeCache.txt ]; then
 fi
 cmake --build build-asan -j"$jobs"
 cd build-asan
-ctest --output-on-failure -j"$jobs" -E '^(prolog\.|e2e\.em\.fuzz_framing$)' "$@"
+ctest --output-on-failure -j"$jobs" -E '^(prolog\.|e2e\.em/fuzz_framing$)' "$@"
