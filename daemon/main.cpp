@@ -94,7 +94,7 @@ void add_options(CLI::App& app, Options& options) {
         ->group("Devices");
 
     app.add_option("--exog-port", options.exog_port,
-                   "Exogenous-event port on 127.0.0.1 for nc and scripts (PROTOCOL.md §2); "
+                   "Exogenous-event port on 127.0.0.1 for nc and scripts (docs/exog-port.md); "
                    "0 picks a free port, logged at start (default: off)")
         ->check(CLI::Range(0, 65535))
         ->group("Exogenous events");

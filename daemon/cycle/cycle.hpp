@@ -1,5 +1,5 @@
 #pragma once
-// The top-level sense-think-act cycle (manual §3.1, LANGUAGE.md "The cycle"):
+// The top-level sense-think-act cycle (manual §3.1, docs/cycle.md):
 // roll forward when the projector must, put pending exogenous events into
 // the history, compute one step (final / trans / failed / interrupted) and
 // act on it. Prolog computes; this class decides what happens next.

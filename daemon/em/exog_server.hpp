@@ -1,5 +1,5 @@
 #pragma once
-// The exogenous-event port (PROTOCOL.md §2): a line-oriented TCP server on
+// The exogenous-event port (docs/exog-port.md): a line-oriented TCP server on
 // loopback that a person with `nc` or a script can feed exogenous events and
 // system requests. It frames lines and enforces the limits of
 // ExogServerConfig; what a line means is up to the ExogLineHandler it is

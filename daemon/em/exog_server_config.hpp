@@ -1,5 +1,5 @@
 #pragma once
-// Settings of the exogenous-event port (PROTOCOL.md §2). The defaults let a
+// Settings of the exogenous-event port (docs/exog-port.md). The defaults let a
 // script push tens of thousands of events quickly while one misbehaving peer
 // cannot take more than bounded memory and its own connection.
 #include <chrono>

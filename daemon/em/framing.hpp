@@ -1,5 +1,5 @@
 #pragma once
-// The device wire protocol (PROTOCOL.md §1) as pure functions: one message
+// The device wire protocol (docs/devices.md) as pure functions: one message
 // vocabulary, three framings. Bytes in, messages out, and back. No sockets,
 // no Prolog: codes and outcomes stay term text, which the daemon later reads
 // with SWI-Prolog's reader as data. Devices link this too.

@@ -1,6 +1,6 @@
 #pragma once
 // The trace: one JSON object per line, append-only, flushed per event, with
-// a monotonic sequence number (PROTOCOL.md §3). Every action executed, every
+// a monotonic sequence number (docs/trace.md). Every action executed, every
 // sensing outcome, every exogenous event and the end of the run are written
 // as they happen, so a tool can follow (`tail -f`) or replay a run.
 //

@@ -18,7 +18,7 @@
       halt_device/0, break_device/0, order_device_termination/0
 
     The EM stream's ends are aliased em_read_stream and em_write_stream;
-    frames are the 2024-25 ones: terms ended by `. ` (PROTOCOL.md §1). An
+    frames are the 2024-25 ones: terms ended by `. ` (docs/devices.md). An
     EM that writes the 2002-2015 frames ([Sender, [execute, N, T, A]], as
     indigologd does for a device given with --device) is answered in
     those frames.

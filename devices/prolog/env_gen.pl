@@ -19,7 +19,7 @@
       close_all_sockets/0, finalize/1
 
     Frames on the EM socket are the 2002-2015 ones: [Sender, Data] terms
-    ended by `.` and a newline (PROTOCOL.md §1).
+    ended by `.` and a newline (docs/devices.md).
 */
 
 :- dynamic terminate/0, listen_to/3, env_manager/2, actionState/4.

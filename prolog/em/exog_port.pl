@@ -5,7 +5,7 @@
           ]).
 /** <module> One line of the exogenous-event port, read as data
 
-The exogenous port (PROTOCOL.md §2) hands every line it receives to
+The exogenous port (docs/exog-port.md) hands every line it receives to
 exog_line/3. The line is read with SWI-Prolog's own reader as *data*: the
 term is never called, it may not hold variables, and its nesting and length
 are bounded before and after reading, because the reader and writeq/1

@@ -24,7 +24,7 @@
           ]).
 /** <module> Basic action theories: regression and progression
 
-The projector of DOMAINS.md §1. The domain lives in module `user`
+The projector of docs/language.md §1. The domain lives in module `user`
 (prim_fluent/fun_fluent/rel_fluent, initially/2, causes_val/4,
 causes_true/3, causes_false/3, senses/2, senses/5, forget/2, cache/1,
 proc/2, roll_parameters/3); any of them may be absent.
@@ -170,7 +170,7 @@ index_fluent(F, Body) :-
 %!  eval(+Cond, +H, ?Bool) is nondet.
 %
 %   Cond has truth value Bool (`true` or `false`) at history H. Cond is a
-%   condition of DOMAINS.md §1: connectives, some/all, kwhether/know,
+%   condition of docs/language.md §1: connectives, some/all, kwhether/know,
 %   interrupts_running, haveExecuted/1, proc abbreviations, relational
 %   fluents, or any Prolog goal with fluents as subterms. `true` may bind
 %   variables of Cond (one solution per binding).

@@ -23,7 +23,7 @@
           ]).
 /** <module> Possible values: acting under incomplete knowledge
 
-The projector of DOMAINS.md §2 (manual §4.2, the Wumpus world). The agent
+The projector of docs/language.md §2 (manual §4.2, the Wumpus world). The agent
 does not know the initial state: each fluent has a *set of possible
 values*. The domain lives in module `user`: fun_fluent/1 (also
 prim_fluent/1, rel_fluent/1), initially/2 (every clause gives one

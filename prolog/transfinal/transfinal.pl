@@ -12,7 +12,7 @@
           ]).
 /** <module> The IndiGolog transition system
 
-trans/4 and final/2 for every construct of LANGUAGE.md, in the order of
+trans/4 and final/2 for every construct of docs/language.md, in the order of
 alternatives it prescribes (online execution commits to the first step).
 The constructs are grouped by family, one file each: golog.pl (sequence,
 tests, choice, conditionals, loops, pi, procedures, primitive actions),

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The exogenous port answers one reply per line as PROTOCOL.md §2 shows, the
+# The exogenous port answers one reply per line as docs/exog-port.md shows, the
 # accepted events (and only those) enter the history in order, system
 # requests work, and `halt.` ends the run cleanly (it is never called).
 source "$(dirname "$0")/lib/port.sh"

@@ -1,5 +1,5 @@
 :- module(cycle_sim, [ run_online/4 ]).
-/** <module> The cycle of LANGUAGE.md, in Prolog, for tests
+/** <module> The cycle of docs/language.md, in Prolog, for tests
 
 A stand-in for the C++ cycle: roll when must_roll/1 says so, put the
 scripted exogenous actions due at this step at the front of the history,

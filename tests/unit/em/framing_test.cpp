@@ -1,4 +1,4 @@
-// The wire framings of PROTOCOL.md §1, decoded from captured lines, split
+// The wire framings of docs/devices.md, decoded from captured lines, split
 // across reads, mixed with garbage; and encoded back.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The device side of the EM protocol (PROTOCOL.md §1): connect to the EM,
+// The device side of the EM protocol (docs/devices.md): connect to the EM,
 // serve its execute orders with a handler, report exogenous events, stop on
 // `terminate` or end of file. Speaks the EM's framing by default (the first
 // bytes it gets tell which), or the one the options force; in JSON it first
