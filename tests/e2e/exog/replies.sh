@@ -45,7 +45,10 @@ stop_daemon_with_halt
 # Without --exog-port there is no port at all.
 "$INDIGOLOGD" "$SOURCE_DIR/tests/e2e/exog/waiting_agent.pl" >/dev/null 2>"$WORK/noport.err" &
 noport=$!
-sleep 1
+for _ in $(seq 1 300); do   # until it waits (a sanitized build loads slowly), 30 s at most
+    grep -q "waiting for an exogenous action" "$WORK/noport.err" && break
+    sleep 0.1
+done
 kill "$noport"
 wait "$noport" 2>/dev/null || true
 grep -q "exogenous port" "$WORK/noport.err" && fail "a port was opened without --exog-port"
