@@ -48,6 +48,7 @@ public:
     void pause() override;
     void resume() override;
     CycleStatus status() const override;
+    void release_held_action() override { executor_.cancel_pending(); }
 
 private:
     enum class StepKind { final, trans, failed, interrupted };

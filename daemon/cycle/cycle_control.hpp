@@ -22,6 +22,9 @@ public:
     virtual void pause() = 0;    // before the next step (the daemon's break_exec)
     virtual void resume() = 0;
     virtual CycleStatus status() const = 0;
+    // A halt is on its way to the cycle: an action a device holds must not
+    // keep it waiting (the action is recorded as not done).
+    virtual void release_held_action() {}
 };
 
 }  // namespace indigologd::cycle

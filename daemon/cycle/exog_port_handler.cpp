@@ -126,6 +126,7 @@ std::string ExogPortHandler::system_request(const std::string& name,
     // order with the events before them.
     if (!offer(em::ExogEvent::Kind::request, name, received)) return kRunEnded;
     log::info(kLog) << name << " requested on the exogenous port";
+    if (name == "halt") control_.release_held_action();
     return "ok " + name;
 }
 

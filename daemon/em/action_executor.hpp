@@ -26,6 +26,10 @@ public:
     virtual ~ActionExecutor() = default;
     // Blocks until the action's outcome is known (or it failed).
     virtual ActionOutcome execute(const ActionOrder& order) = 0;
+
+    // The run is ending: an execute() waiting for an outcome returns now
+    // with `failed`, and later ones fail at once. Any thread.
+    virtual void cancel_pending() {}
 };
 
 }  // namespace indigologd::em

@@ -112,7 +112,7 @@ public:
     // outcome fails now and every later one fails at once, whatever the
     // devices do; a start_device() waiting for its device returns now, and
     // later ones fail. Any thread; idempotent. Devices stay up until shutdown().
-    void cancel_pending();
+    void cancel_pending() override;
 
     // True while the port accepts connections (a device is starting).
     bool listening() const;
