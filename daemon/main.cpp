@@ -13,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "cycle/app_check.hpp"
 #include "cycle/cycle.hpp"
 #include "cycle/exog_port_handler.hpp"
 #include "cycle/exog_queue.hpp"
@@ -46,6 +47,7 @@ struct Options {
     std::string log_level = "info";
     int exog_port = -1;  // off unless given
     em::ExogServerConfig exog_limits;
+    cycle::AppCheckOptions checks;  // --check, --list-controllers (issue 12)
 };
 
 void add_options(CLI::App& app, Options& options) {
@@ -55,12 +57,21 @@ void add_options(CLI::App& app, Options& options) {
         ->check(CLI::ExistingFile);
 
     const char* program = "Program";
-    app.add_option("--controller", options.cycle.controller,
+    CLI::Option* controller = app.add_option("--controller", options.cycle.controller,
                    "Controller to run: asserts controller(X) (legacy main files), "
                    "or runs proc(control(X), P) of the newer generation")
         ->group(program);
     app.add_option("--program", options.cycle.program,
                    "Run this program term instead of the application's main")
+        ->group(program)
+        ->excludes(controller);  // --program runs its term whatever the controller: refuse both
+    app.add_flag("--check", options.checks.check,
+                 "Load the application and report what would make it fail (undeclared actions, "
+                 "missing poss/2 or initial values, names that are no action, procedure, fluent or "
+                 "construct), with file:line; run nothing. Exit 0 clean, 1 findings, 2 load error")
+        ->group(program);
+    app.add_flag("--list-controllers", options.checks.list_controllers,
+                 "Print the controllers the application offers (control(X), mainControl(N)) and exit")
         ->group(program);
     app.add_option("--projector", options.projector, "Projector: bat or know (default: bat)")
         ->check(CLI::IsMember({"bat", "know"}))
@@ -258,6 +269,9 @@ int run(const Options& options, const char* argv0) {
         log::error("usage") << error.what();
         return kExitUsage;
     }
+    cycle::AppCheckOptions checks = options.checks;  // issue 12: --check, controllers
+    checks.controller = options.cycle.controller;
+    if (int code = cycle::check_before_run(checks, std::cout); code >= 0) return code;
 
     std::unique_ptr<trace::TraceWriter> trace;
     em::InternalDevice internal;

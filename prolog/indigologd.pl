@@ -17,6 +17,7 @@ load an application and pick the program to run. The cycle itself is C++.
 :- use_module(eval/projector, []).
 :- use_module(em/execution_info, []).
 :- use_module(legacy/legacy, []).
+:- use_module(check/check, []).        % --check, why a run failed (issue 12)
 
 :- dynamic collecting_load_errors/0.
 
