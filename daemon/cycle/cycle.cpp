@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "cycle/failure_reason.hpp"
 #include "log/log.hpp"
 #include "prolog/frame.hpp"
 #include "prolog/prolog_error.hpp"
@@ -53,15 +54,22 @@ RunStatus Cycle::run(const CycleOptions& options) {
     log::info("cycle") << "running " << text_of(program_);
 
     RunStatus status = RunStatus::error;
+    std::string reason;  // why the run failed or faulted: the `end` record's `reason`
     try {
         while (iterate(status)) {
         }
     } catch (const PrologError& error) {
         log::error("cycle") << "runtime fault: " << error.what();
         status = RunStatus::error;
+        reason = fault_reason(error.what(), program_, history_);
     } catch (const std::exception& error) {
         log::error("cycle") << "runtime fault: " << error.what();
         status = RunStatus::error;
+        reason = error.what();
+    }
+    if (status == RunStatus::failed) {
+        reason = failure_reason(program_, history_);
+        log::error("cycle") << "no step possible and the program is not final: " << reason;
     }
     log::info("cycle") << "run ended: " << to_string(status) << " after "
                        << history_length_.load() << " actions";
@@ -72,7 +80,11 @@ RunStatus Cycle::run(const CycleOptions& options) {
             log::warn("cycle") << "at the end of the run: " << error.what();
         }
     }
-    trace_.end(text_of(program_), to_string(status), history_length_.load());
+    if (reason.empty())
+        trace_.end(text_of(program_), to_string(status), history_length_.load());
+    else
+        trace_.record("end", {{"term", text_of(program_)}, {"status", to_string(status)},
+                              {"history_length", history_length_.load()}, {"reason", reason}});
     try {
         finalize_db_.call(0);
     } catch (const PrologError& error) {

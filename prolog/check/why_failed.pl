@@ -302,7 +302,7 @@ poss_cause(A, H, Cause) :-
 
 test_cause(C, H, Cause) :-
     (   condition_problem(C, [], Problem)
-    ->  format(string(Cause), "the test is false: ~w", [Problem])
+    ->  format(string(Cause), "the test cannot hold: ~w", [Problem])
     ;   condition_values(C, H, Values),
         format(string(Cause), "the test ~q is false now~w", [C, Values])
     ).
