@@ -17,6 +17,7 @@
 #include "cycle/cycle.hpp"
 #include "cycle/exog_port_handler.hpp"
 #include "cycle/exog_queue.hpp"
+#include "cycle/sensing_script.hpp"
 #include "em/exog_server.hpp"
 #include "em/environment_manager.hpp"
 #include "em/internal_device.hpp"
@@ -82,7 +83,8 @@ void add_options(CLI::App& app, Options& options) {
         ->group(program);
 
     app.add_option("--sensing", options.sensing_script,
-                   "Sensing outcomes for the internal device: `Action Outcome` per line")
+                   "Sensing outcomes for the internal device: `Action Outcome` per line, each a Prolog term; "
+                   "checked against the domain's sensing actions (file:line, exit 2); unused lines are reported")
         ->check(CLI::ExistingFile)
         ->group("Devices");
     app.add_option("--em-port", options.em_port,
@@ -275,9 +277,10 @@ int run(const Options& options, const char* argv0) {
 
     std::unique_ptr<trace::TraceWriter> trace;
     em::InternalDevice internal;
+    cycle::SensingScript sensing;  // read with the Prolog reader (issue 12)
     try {
         trace = std::make_unique<trace::TraceWriter>(options.trace_path);
-        if (!options.sensing_script.empty()) internal.load_script(options.sensing_script);
+        if (!options.sensing_script.empty()) sensing.load(options.sensing_script, internal);
     } catch (const std::exception& error) {
         log::error("usage") << error.what();
         return kExitUsage;
@@ -343,6 +346,7 @@ int run(const Options& options, const char* argv0) {
     }
     g_running_cycle = nullptr;
     if (exog_server) exog_server->stop();
+    sensing.report_unconsumed(internal);
     return code;
 }
 

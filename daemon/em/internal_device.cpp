@@ -44,7 +44,16 @@ void InternalDevice::load_script(const std::string& path) {
 
 void InternalDevice::add_outcome(const std::string& action, const std::string& outcome) {
     std::lock_guard<std::mutex> lock(mutex_);
+    scripted_ = true;
     outcomes_[normalize(action)].push_back(outcome);
+}
+
+std::map<std::string, std::size_t> InternalDevice::remaining() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::map<std::string, std::size_t> left;
+    for (const auto& entry : outcomes_)
+        if (!entry.second.empty()) left[entry.first] = entry.second.size();
+    return left;
 }
 
 ActionOutcome InternalDevice::execute(const ActionOrder& order) {

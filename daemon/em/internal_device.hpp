@@ -28,6 +28,10 @@ public:
     // and the reason, naming the action, is logged.
     ActionOutcome execute(const ActionOrder& order) override;
 
+    // The outcomes not consumed, by normalized action text: how many are
+    // left of those added for it (the last ones added).
+    std::map<std::string, std::size_t> remaining();
+
     // Spaces outside quotes do not matter: `go(a, b)` and `go(a,b)` match.
     static std::string normalize(const std::string& term);
 

@@ -10,3 +10,4 @@ script, read with the Prolog reader.
 :- use_module(domain_names, []).
 :- use_module(app_check, []).
 :- use_module(why_failed, []).
+:- use_module(sensing_script, []).

@@ -8,7 +8,7 @@ source "$(dirname "$0")/lib/mistakes.sh"
 "$INDIGOLOGD" --check "$COFFEE" >"$E2E_TMP/clean.out" 2>"$E2E_TMP/clean.err" \
   || fail "clean domain: exit $? ($(cat "$E2E_TMP/clean.out" "$E2E_TMP/clean.err"))"
 grep -q "^no findings$" "$E2E_TMP/clean.out" || fail "clean: $(cat "$E2E_TMP/clean.out")"
-grep -q "^controllers offered: one, all$" "$E2E_TMP/clean.out" || fail "controllers: $(cat "$E2E_TMP/clean.out")"
+grep -q "^controllers offered: one, all, sense$" "$E2E_TMP/clean.out" || fail "controllers: $(cat "$E2E_TMP/clean.out")"
 
 expect_finding() {  # MISTAKE PATTERN
   local file out rc=0

@@ -7,12 +7,12 @@ source "$(dirname "$0")/lib/mistakes.sh"
 
 rc=0; "$INDIGOLOGD" "$COFFEE" --controller three >"$E2E_TMP/out" 2>"$E2E_TMP/err" || rc=$?
 expect_eq "exit of an unknown controller" 2 "$rc"
-grep -q "controller three: the application has no such controller; it offers: one, all" "$E2E_TMP/err" \
+grep -q "controller three: the application has no such controller; it offers: one, all, sense" "$E2E_TMP/err" \
   || fail "unknown controller: $(cat "$E2E_TMP/err")"
 grep -q "action 1" "$E2E_TMP/err" && fail "ran with an unknown controller"
 
 "$INDIGOLOGD" "$COFFEE" --list-controllers >"$E2E_TMP/list" 2>"$E2E_TMP/err" || fail "list: exit $?"
-expect_eq "controllers" "one all" "$(paste -sd' ' "$E2E_TMP/list")"
+expect_eq "controllers" "one all sense" "$(paste -sd' ' "$E2E_TMP/list")"
 
 "$INDIGOLOGD" "$COFFEE" --controller all --trace "$E2E_TMP/trace" 2>"$E2E_TMP/err" \
   || fail "known controller: exit $? ($(cat "$E2E_TMP/err"))"

@@ -43,3 +43,8 @@ proc(wrong_argument, [go(garage)]).
 proc(control(one), [pick]).
 proc(mainControl(2), [pick]).
 proc(bound_names, pi(p, [?(p = ann), give(p)])).
+
+% A sensing action, for the --sensing script tests.
+prim_action(check_pot).
+poss(check_pot, true).
+senses(check_pot, pot).

@@ -41,5 +41,6 @@ causes_true(give(P), served(P), true).
 proc(deliver(P), [go(kitchen), pick, go(office(P)), give(P)]).
 proc(control(one), [pick, go(office(ann)), give(ann)]).
 proc(control(all), [deliver_first(ann), ?(holding = false)]).
+proc(control(sense), [check_pot, check_pot, if(pot = full, [pick, go(office(ann)), give(ann)], [])]).
 proc(deliver_first(P), [pick, go(office(P)), give(P)]).
 proc(main, [pick, go(office(ann)), give(ann), ?(served(ann))]).
