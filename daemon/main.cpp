@@ -13,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "cli/help_extras.hpp"
 #include "cycle/app_check.hpp"
 #include "cycle/cycle.hpp"
 #include "cycle/exog_port_handler.hpp"
@@ -273,6 +274,7 @@ int run(const Options& options, const char* argv0) {
     }
     cycle::AppCheckOptions checks = options.checks;  // issue 12: --check, controllers
     checks.controller = options.cycle.controller;
+    checks.program = options.cycle.program;
     if (int code = cycle::check_before_run(checks, std::cout); code >= 0) return code;
 
     std::unique_ptr<trace::TraceWriter> trace;
@@ -364,6 +366,11 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", version_text());
     Options options;
     add_options(app, options);
+    app.footer(cli::help_footer());
+    if (const std::string unknown = cli::unknown_option(app, argc, argv); !unknown.empty()) {
+        std::cerr << unknown << "\nRun with --help for more information.\n";
+        return kExitUsage;
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {

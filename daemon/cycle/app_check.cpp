@@ -61,6 +61,18 @@ bool controller_offered(const std::string& text) {
     return offered.call(args);
 }
 
+// A text that does not read is left to the cycle, which reports it.
+bool program_is_variable(const std::string& text) {
+    prolog::Frame frame;
+    term_t term = PL_new_term_ref();
+    try {
+        prolog::parse_term(text, term);
+    } catch (const prolog::PrologError&) {
+        return false;
+    }
+    return PL_is_variable(term);
+}
+
 }  // namespace
 
 std::vector<std::string> offered_controllers(bool* open) {
@@ -87,6 +99,11 @@ int check_before_run(const AppCheckOptions& options, std::ostream& out) {
             out.flush();
             if (open) log::info("controllers") << "the application's main/0 may accept other controllers";
             return kClean;
+        }
+        if (!options.program.empty() && program_is_variable(options.program)) {
+            log::error("usage") << "--program " << options.program
+                                << ": a variable is no program (write the program term itself)";
+            return kUsage;
         }
         if (!options.controller.empty() && !controller_offered(options.controller)) {
             const std::vector<std::string> names = offered_controllers();

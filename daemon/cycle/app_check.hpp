@@ -12,6 +12,7 @@ struct AppCheckOptions {
     bool check = false;             // --check: report the findings, run nothing
     bool list_controllers = false;  // --list-controllers: print them, run nothing
     std::string controller;         // --controller, to be validated ("" when none)
+    std::string program;            // --program: a bare variable is a usage error
 };
 
 // Called once the application is loaded. Returns the exit code when the
