@@ -147,7 +147,9 @@ domain_predicate(PI) :-
                  translateExogAction/2, translateSensing/3, exog_occurs/1,
                  execute/2, roll_parameters/3, actionNum/2, server_port/1,
                  em_address/2, load_device/3, load_devices/1, main/0,
-                 controller/1, settles/2, rejects/5, sensing/2 ]).
+                 controller/1, settles/2, rejects/5, sensing/2,
+                 translate_sensing/3, translate_exog/2, causes/4,
+                 load_environment/0, exog_occurs/2, server_host/1 ]).
 
 %!  user_defined(?PI) is nondet.
 %

@@ -14,14 +14,18 @@ why(Proc, Text) :-
     run_to_block(E, [], E1, H1),
     explain_failure(E1, H1, Text).
 
-run_to_block(E, H, E, H) :-
-    \+ final(E, H),
-    \+ trans(E, H, _, _),
-    !.
+% A step that raises (a term the transition system does not know) is a
+% blocked configuration too: the cycle explains both.
 run_to_block(E, H, E2, H2) :-
-    \+ final(E, H),
-    once(trans(E, H, E1, H1)),
-    run_to_block(E1, H1, E2, H2).
+    (   \+ quiet(final(E, H)),
+        quiet(once(trans(E, H, E1, H1)))
+    ->  run_to_block(E1, H1, E2, H2)
+    ;   E2 = E,
+        H2 = H
+    ).
+
+quiet(Goal) :-
+    catch(Goal, _, fail).
 
 has(Text, Part) :-
     sub_string(Text, _, _, _, Part),
