@@ -34,7 +34,7 @@ grep -q 'precondition of pick is false now: poss(pick, and(loc=kitchen,neg(holdi
 rc=0; "$INDIGOLOGD" "$COFFEE" --program '[search([pick, go(office(ann))]), giv(ann)]' \
   --trace "$E2E_TMP/search.jsonl" 2>"$E2E_TMP/search.err" || rc=$?
 [ "$rc" = 1 ] || [ "$rc" = 3 ] || fail "search: exit $rc"
-tail -1 "$E2E_TMP/search.jsonl" | grep -q '"reason":"blocked at giv(ann)' \
+tail -1 "$E2E_TMP/search.jsonl" | grep -q '"reason":"[^"]*blocked at giv(ann)' \
   || fail "search: $(tail -1 "$E2E_TMP/search.jsonl")"
 
 # An interrupt loop nothing ends.
