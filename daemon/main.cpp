@@ -15,9 +15,12 @@
 #include <thread>
 #include <vector>
 
+#include "cli/help_extras.hpp"
+#include "cycle/app_check.hpp"
 #include "cycle/cycle.hpp"
 #include "cycle/exog_port_handler.hpp"
 #include "cycle/exog_queue.hpp"
+#include "cycle/sensing_script.hpp"
 #include "em/exog_server.hpp"
 #include "em/environment_manager.hpp"
 #include "em/internal_device.hpp"
@@ -50,6 +53,7 @@ struct Options {
     int exog_port = -1;  // off unless given
     em::ExogServerConfig exog_limits;
     double exog_idle_timeout = 300;  // seconds; 0: never
+    cycle::AppCheckOptions checks;  // --check, --list-controllers (issue 12)
 };
 
 void add_options(CLI::App& app, Options& options) {
@@ -59,12 +63,21 @@ void add_options(CLI::App& app, Options& options) {
         ->check(CLI::ExistingFile);
 
     const char* program = "Program";
-    app.add_option("--controller", options.cycle.controller,
+    CLI::Option* controller = app.add_option("--controller", options.cycle.controller,
                    "Controller to run: asserts controller(X) (legacy main files), "
                    "or runs proc(control(X), P) of the newer generation")
         ->group(program);
     app.add_option("--program", options.cycle.program,
                    "Run this program term instead of the application's main")
+        ->group(program)
+        ->excludes(controller);  // --program runs its term whatever the controller: refuse both
+    app.add_flag("--check", options.checks.check,
+                 "Load the application and report what would make it fail (undeclared actions, "
+                 "missing poss/2 or initial values, names that are no action, procedure, fluent or "
+                 "construct), with file:line; run nothing. Exit 0 clean, 1 findings, 2 load error")
+        ->group(program);
+    app.add_flag("--list-controllers", options.checks.list_controllers,
+                 "Print the controllers the application offers (control(X), mainControl(N)) and exit")
         ->group(program);
     app.add_option("--projector", options.projector, "Projector: bat or know (default: bat)")
         ->check(CLI::IsMember({"bat", "know"}))
@@ -75,7 +88,8 @@ void add_options(CLI::App& app, Options& options) {
         ->group(program);
 
     app.add_option("--sensing", options.sensing_script,
-                   "Sensing outcomes for the internal device: `Action Outcome` per line")
+                   "Sensing outcomes for the internal device: `Action Outcome` per line, each a Prolog term; "
+                   "checked against the domain's sensing actions (file:line, exit 2); unused lines are reported")
         ->check(CLI::ExistingFile)
         ->group("Devices");
     app.add_option("--em-port", options.em_port,
@@ -379,12 +393,17 @@ int run(const Options& options, const char* argv0) {
         log::error("usage") << error.what();
         return kExitUsage;
     }
+    cycle::AppCheckOptions checks = options.checks;  // issue 12: --check, controllers
+    checks.controller = options.cycle.controller;
+    checks.program = options.cycle.program;
+    if (int code = cycle::check_before_run(checks, std::cout); code >= 0) return code;
 
     std::unique_ptr<trace::TraceWriter> trace;
     em::InternalDevice internal;
+    cycle::SensingScript sensing;  // read with the Prolog reader (issue 12)
     try {
         trace = std::make_unique<trace::TraceWriter>(options.trace_path);
-        if (!options.sensing_script.empty()) internal.load_script(options.sensing_script);
+        if (!options.sensing_script.empty()) sensing.load(options.sensing_script, internal);
     } catch (const std::exception& error) {
         log::error("usage") << error.what();
         return kExitUsage;
@@ -468,6 +487,7 @@ int run(const Options& options, const char* argv0) {
         if (code == 0 && g_halt.requested && g_halt.status != 0) code = kExitFailed;
     }
     if (exog_server) exog_server->stop();
+    sensing.report_unconsumed(internal);
     if (trace->failed()) {
         log::error("indigologd") << "the run ended because " << trace->failure();
         code = kExitFault;
@@ -487,18 +507,13 @@ std::string version_text() {
 int main(int argc, char** argv) {
     CLI::App app{"indigologd: runs IndiGolog agent programs online against devices"};
     app.set_version_flag("--version", version_text());
-    app.footer(
-        "Signals: SIGINT, SIGTERM end the run cleanly (devices terminated, the trace's end record "
-        "with status halted and the signal as reason, exit 0); SIGHUP reopens the trace file "
-        "(after logrotate moved it; the run goes on); SIGUSR1 writes a status snapshot to the log "
-        "and a `status` record to the trace; SIGPIPE is ignored.\n"
-        "halt/0 or halt(0) called by the application ends the run the same way (halted, exit 0); "
-        "halt(N), N not 0, exits 1.\n"
-        "Exit codes: 0 the program finished or was stopped (signal, halt, the port's halt); "
-        "1 the program failed; 2 bad usage or a load error; 3 a runtime fault, including a trace "
-        "that cannot be written (full disk, closed stdout).");
     Options options;
     add_options(app, options);
+    app.footer(cli::help_footer());
+    if (const std::string unknown = cli::unknown_option(app, argc, argv); !unknown.empty()) {
+        std::cerr << unknown << "\nRun with --help for more information.\n";
+        return kExitUsage;
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {
