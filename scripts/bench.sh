@@ -50,5 +50,6 @@ run interrupt bash tests/bench/interrupt_latency.sh
 # soak_rss_kb_100k, soak_rss_kb_1m (1.1M actions: minutes) and port_flood_rss_growth_kb.
 run soak bash tests/bench/soak_rss.sh soak
 run port_flood bash tests/bench/soak_rss.sh flood
+run port_names bash tests/bench/soak_rss.sh names
 [ -f scripts/wumpus-batch.sh ] && run wumpus bash scripts/wumpus-batch.sh
 exit 0

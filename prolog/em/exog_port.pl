@@ -1,7 +1,8 @@
 :- module(exog_port,
           [ exog_line/3,              % +Line, -Kind, -Text
             exog_line/4,              % +Line, -Kind, -Text, +Options
-            system_request/1          % ?Name
+            system_request/1,         % ?Name
+            line_functors/2           % +Line, -NameArities
           ]).
 /** <module> One line of the exogenous-event port, read as data
 
@@ -12,6 +13,14 @@ are bounded before and after reading, because the reader and writeq/1
 recurse on the C stack and a hostile line must cost an error reply, not the
 thread. The decision is returned as plain text so the C++ side never has to
 look inside a term.
+
+SWI-Prolog never frees a functor (a name with an arity) once the reader has
+made it, so a client sending lines full of names never seen before would
+grow the daemon for as long as it runs, whether the lines are accepted or
+not. The port therefore has a budget of new functors for the whole run
+(`max_new_functors`): a line that would make more than what is left is
+refused before it is read. Applications whose exogenous actions carry
+ever-new compound data get the budget's worth; nothing else ever needs it.
 */
 
 :- use_module(library(error)).
@@ -43,6 +52,8 @@ system_request(status).
 %     - max_length(+Chars)  longest line read (default 65536)
 %     - max_depth(+Depth)   deepest nesting of brackets and of the term
 %       read; list tails do not count, so long lists are fine (default 256)
+%     - max_new_functors(+N)  functors no line had made before, over the
+%       whole run (default 100000)
 exog_line(Line, Kind, Text) :-
     exog_line(Line, Kind, Text, []).
 
@@ -50,7 +61,8 @@ exog_line(Line, Kind, Text, Options) :-
     must_be(list, Options),
     (   memberchk(max_length(MaxLength), Options) -> true ; MaxLength = 65536 ),
     (   memberchk(max_depth(MaxDepth), Options) -> true ; MaxDepth = 256 ),
-    (   catch(decide(Line, MaxLength, MaxDepth, Decision0),
+    (   memberchk(max_new_functors(MaxNew), Options) -> true ; MaxNew = 100000 ),
+    (   catch(decide(Line, limits(MaxLength, MaxDepth, MaxNew), Decision0),
               Error,
               error_decision(Error, Decision0))
     ->  Decision = Decision0
@@ -58,7 +70,7 @@ exog_line(Line, Kind, Text, Options) :-
     ),
     decision_reply(Decision, Kind, Text).
 
-decide(Line, MaxLength, MaxDepth, Decision) :-
+decide(Line, limits(MaxLength, MaxDepth, MaxNew), Decision) :-
     string_length(Line, Length),
     (   Length > MaxLength
     ->  Decision = error(format("line too long (~D > ~D characters)", [Length, MaxLength]))
@@ -69,11 +81,22 @@ decide(Line, MaxLength, MaxDepth, Decision) :-
         bracket_depth(Codes, 0, 0, Brackets),
         Brackets > MaxDepth
     ->  Decision = error(format("term nested too deep (more than ~d)", [MaxDepth]))
-    ;   read_line_term(Line, Term, Decision0)
-    ->  (   nonvar(Decision0)
+    ;   new_functors(Line, New),
+        read_within_budget(Line, New, MaxNew, MaxDepth, Decision)
+    ).
+
+read_within_budget(Line, New, MaxNew, MaxDepth, Decision) :-
+    (   \+ within_functor_budget(New, MaxNew)
+    ->  Decision = error(format("too many names never seen before (the port's budget of ~D new functors is spent)",
+                                [MaxNew]))
+    ;   catch(read_line_term(Line, Term, Decision0), Error, (spend(New), throw(Error)))
+    ->  spend(New),
+        (   nonvar(Decision0)
         ->  Decision = Decision0
         ;   classify(Term, MaxDepth, Decision)
         )
+    ;   spend(New),
+        fail
     ).
 
 %   read_line_term(+Line, -Term, -Decision)
@@ -230,3 +253,124 @@ args_within(I, Arity, Term, Max) :-
         I1 is I + 1,
         args_within(I1, Arity, Term, Max)
     ).
+
+%   new_functors(+Line, -New): the functors Line names that do not exist yet.
+new_functors(Line, New) :-
+    (   sub_string(Line, _, _, _, "(")
+    ->  line_functors(Line, Functors),
+        include(new_functor, Functors, New0),
+        sort(New0, New)
+    ;   New = []
+    ).
+
+new_functor(Name/Arity) :-
+    \+ current_functor(Name, Arity).
+
+%   within_functor_budget(+New, +Max): making New leaves the run's budget
+%   of new functors unspent.
+within_functor_budget([], _) :- !.
+within_functor_budget(New, Max) :-
+    length(New, Count),
+    flag(exog_port_new_functors, Spent, Spent),
+    Spent + Count =< Max.
+
+%   spend(+New): what of New the reader made is spent, whether the line
+%   was then accepted or not (a line that did not read made nothing).
+spend([]) :- !.
+spend(New) :-
+    include(current_functor_of, New, Made),
+    length(Made, Count),
+    flag(exog_port_new_functors, Spent, Spent + Count).
+
+current_functor_of(Name/Arity) :-
+    current_functor(Name, Arity).
+
+%!  line_functors(+Line, -NameArities) is det.
+%
+%   The Name/Arity of every compound written in functional notation in
+%   Line (a name, quoted or not, right before `(`), as the reader would
+%   make them; quoted atoms, strings and `0'c` are skipped. Operators and
+%   lists make functors that exist already.
+line_functors(Line, Functors) :-
+    string_codes(Line, Codes),
+    phrase(functors(Functors), Codes).
+
+functors(Fs) --> [C], { C == 0'' }, !, quoted(C, Name), opening(Name, Fs).
+functors(Fs) --> [C], { C == 0'" ; C == 0'` }, !, quoted(C, _), functors(Fs).
+functors(Fs) --> "0'", [_], !, functors(Fs).
+functors(Fs) --> [C], { code_type(C, csymf), \+ code_type(C, digit) }, !,
+    symbol_rest(Cs), { atom_codes(Name, [C|Cs]) }, opening(Name, Fs).
+functors(Fs) --> [C], { symbol_char(C) }, !,
+    symbol_chars(Cs), { atom_codes(Name, [C|Cs]) }, opening(Name, Fs).
+functors(Fs) --> [_], !, functors(Fs).
+functors([]) --> [].
+
+%   opening(+Name, -Functors): Name directly before `(` is a functor;
+%   its arity is the number of arguments up to the matching `)`.
+opening(Name, [Name/Arity|Fs]) --> "(", !, { true },
+    arguments_ahead(Arity), functors(Fs).
+opening(_, Fs) --> functors(Fs).
+
+arguments_ahead(Arity, Rest, Rest) :-
+    count_arguments(Rest, 0, 0, false, Arity).
+
+%   count_arguments(+Codes, +Depth, +Commas, +Seen, -Arity): commas at
+%   depth 0 until the closing bracket; Seen: a non-layout code so far
+%   (`f()` has no argument).
+count_arguments([], _, Commas, Seen, Arity) :-
+    arity_of(Commas, Seen, Arity).
+count_arguments([C|Cs], Depth, Commas, Seen, Arity) :-
+    (   ( C == 0'' ; C == 0'" ; C == 0'` )
+    ->  skip_quoted(Cs, C, Rest),
+        count_arguments(Rest, Depth, Commas, true, Arity)
+    ;   ( C == 0'( ; C == 0'[ ; C == 0'{ )
+    ->  Depth1 is Depth + 1,
+        count_arguments(Cs, Depth1, Commas, true, Arity)
+    ;   ( C == 0') ; C == 0'] ; C == 0'} )
+    ->  (   Depth =:= 0
+        ->  arity_of(Commas, Seen, Arity)
+        ;   Depth1 is Depth - 1,
+            count_arguments(Cs, Depth1, Commas, true, Arity)
+        )
+    ;   C == 0',, Depth =:= 0
+    ->  Commas1 is Commas + 1,
+        count_arguments(Cs, Depth, Commas1, true, Arity)
+    ;   code_type(C, space)
+    ->  count_arguments(Cs, Depth, Commas, Seen, Arity)
+    ;   count_arguments(Cs, Depth, Commas, true, Arity)
+    ).
+
+arity_of(Commas, Seen, Arity) :-
+    (   Seen == true
+    ->  Arity is Commas + 1
+    ;   Arity = 0
+    ).
+
+skip_quoted([], _, []).
+skip_quoted([C|Cs], Quote, Rest) :-
+    (   C == 0'\\
+    ->  ( Cs = [_|Cs1] -> skip_quoted(Cs1, Quote, Rest) ; Rest = [] )
+    ;   C == Quote
+    ->  ( Cs = [Quote|Cs1] -> skip_quoted(Cs1, Quote, Rest) ; Rest = Cs )
+    ;   skip_quoted(Cs, Quote, Rest)
+    ).
+
+%   quoted(+Quote, -Name): the text up to the closing quote (doubled
+%   quotes and escapes kept as written: a name with escapes is counted
+%   under its raw text, which can only overcount).
+quoted(Quote, Name) --> quoted_codes(Quote, Codes), { atom_codes(Name, Codes) }.
+
+quoted_codes(Quote, [Quote|Cs]) --> [Quote, Quote], !, quoted_codes(Quote, Cs).
+quoted_codes(Quote, []) --> [Quote], !.
+quoted_codes(Quote, [0'\\, C|Cs]) --> [0'\\, C], !, quoted_codes(Quote, Cs).
+quoted_codes(Quote, [C|Cs]) --> [C], !, quoted_codes(Quote, Cs).
+quoted_codes(_, []) --> [].
+
+symbol_rest([C|Cs]) --> [C], { code_type(C, csym) }, !, symbol_rest(Cs).
+symbol_rest([]) --> [].
+
+symbol_chars([C|Cs]) --> [C], { symbol_char(C) }, !, symbol_chars(Cs).
+symbol_chars([]) --> [].
+
+symbol_char(C) :-
+    memberchk(C, `+-*/\\^<>=~:.?@#&$`).

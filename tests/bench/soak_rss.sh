@@ -7,6 +7,10 @@
 #   port_flood_rss_growth_kb: RSS growth over 600k refused lines sent on
 #     the exogenous port by one client as fast as it can (--exog-rate 0);
 #     then the next valid event must still be acted on.
+#   port_names_rss_growth_kb: RSS growth over NAMES_LINES lines each naming
+#     functors never seen before (u1(q1,"s"), u2(q2,"s"), ...): SWI-Prolog
+#     never frees a functor, so the port's budget of new functors (100 000
+#     per run) is what bounds it; the lines past the budget are refused.
 #
 #   INDIGOLOGD=build/indigologd tests/bench/soak_rss.sh [soak|flood] ...
 #   SOAK_FIRST=100000 SOAK_ACTIONS=1100000 FLOOD_LINES=600000 (defaults)
@@ -76,12 +80,38 @@ PY
     echo "port_flood_rss_growth_kb: $((rss_after - rss_before)) kB"
 }
 
+names() {
+    local rss_before rss_after replies
+    local lines=${NAMES_LINES:-300000}
+    start_quiet "$DOMAIN" --log-level error --exog-rate 0 \
+        --program '[while(neg(haveExecuted(go)), wait), tick]'
+    printf 'fly(me)\n%.0s' $(seq 1 2000) >"$WORK/warm"
+    send_file "$WORK/warm" >/dev/null
+    rss_before=$(rss_kb)
+    python3 - "$lines" >"$WORK/names" <<'PY'
+import sys
+n = int(sys.argv[1])
+sys.stdout.write("".join('u%d(q%d, "s")\n' % (i, i) for i in range(n)))
+PY
+    timeout 1200 nc -N 127.0.0.1 "$PORT" <"$WORK/names" >"$WORK/names.replies" || fail "names client failed"
+    kill -0 "$DAEMON_PID" 2>/dev/null || fail "daemon died under the names flood"
+    rss_after=$(rss_kb)
+    replies=$(wc -l <"$WORK/names.replies")
+    expect_eq "replies to the names flood" "$lines" "$replies"
+    grep -q "budget of .* new functors is spent" "$WORK/names.replies" || fail "the budget of new functors was never reached"
+    expect_eq "next valid event" "ok go" "$(send 'go\n')"
+    wait_for_exit || fail "exit status $? after the names flood"
+    echo "port_names_lines: $lines"
+    echo "port_names_rss_growth_kb: $((rss_after - rss_before)) kB"
+}
+
 parts=("$@")
-[ ${#parts[@]} -eq 0 ] && parts=(soak flood)
+[ ${#parts[@]} -eq 0 ] && parts=(soak flood names)
 for part in "${parts[@]}"; do
     case "$part" in
         soak) soak ;;
         flood) flood ;;
-        *) fail "unknown part $part (soak, flood)" ;;
+        names) names ;;
+        *) fail "unknown part $part (soak, flood, names)" ;;
     esac
 done

@@ -178,3 +178,32 @@ test(random_text_always_decided, [forall(between(1, 300, Seed))]) :-
 % Printable ASCII, layout and the characters the reader cares about most.
 random_code(Code) :-
     random_member(Code, `abcXY_019 ().,;:[]{}|'"\\%/*+-=<>!@#$^&~\t`).
+
+% SWI-Prolog never frees a functor: names never seen before come out of a
+% budget for the run, spent only by what the reader really made.
+:- begin_tests(exog_port_functor_budget, [setup(flag(exog_port_new_functors, _, 0))]).
+
+test(functors_of_a_line, [true(F == [(+)/3, f/4, g/2, 'quoted name'/0])]) :-
+    line_functors("f(a, g(b, c), [1,2], 'x(y)'), 'quoted name'(), +(1,2,3)", F0),
+    msort(F0, F).
+test(strings_and_operators_make_none, [true(F == [])]) :-
+    line_functors("\"s(x)\" :- 0'( , a - b", F).
+test(budget_spent_then_refused) :-
+    flag(exog_port_new_functors, _, 0),
+    exog_line("qq_never_seen_1(a)", error, T1, [max_new_functors(2)]),
+    assertion(sub_string(T1, 0, _, _, "not an exogenous action")),
+    exog_line("qq_never_seen_2(a)", error, _, [max_new_functors(2)]),
+    exog_line("qq_never_seen_3(a)", error, T3, [max_new_functors(2)]),
+    assertion(sub_string(T3, _, _, _, "budget")),
+    assertion(\+ current_functor(qq_never_seen_3, 1)),
+    % known names cost nothing and are still served
+    exog_line("on(3)", action, "on(3)", [max_new_functors(2)]),
+    exog_line("qq_never_seen_1(b)", error, T4, [max_new_functors(2)]),
+    assertion(sub_string(T4, 0, _, _, "not an exogenous action")).
+test(a_line_that_does_not_read_spends_nothing) :-
+    flag(exog_port_new_functors, _, 0),
+    exog_line("Qq_var_name(a", error, _, [max_new_functors(5)]),
+    flag(exog_port_new_functors, Spent, Spent),
+    assertion(Spent == 0).
+
+:- end_tests(exog_port_functor_budget).
