@@ -749,14 +749,18 @@ void EnvironmentManager::cancel_pending() {
     {
         std::lock_guard<std::mutex> lock(mutex_);
         cancelled_ = true;  // also ends the wait of a device starting now
-        for (auto& [number, pending] : pending_) {
-            if (pending.done) continue;
-            pending.done = true;
-            pending.cancelled = true;
-            pending.outcome = "failed";
-        }
+        fail_pending_locked();
     }
     changed_.notify_all();
+}
+
+void EnvironmentManager::fail_pending_locked() {
+    for (auto& [number, pending] : pending_) {
+        if (pending.done) continue;
+        pending.done = true;
+        pending.cancelled = true;
+        pending.outcome = "failed";
+    }
 }
 
 void EnvironmentManager::shutdown() {
@@ -779,12 +783,7 @@ void EnvironmentManager::shutdown() {
             if (device->process) processes.emplace_back(name, device->process.get());
         }
         awaiting_.clear();
-        for (auto& [number, pending] : pending_) {
-            if (pending.done) continue;
-            pending.done = true;
-            pending.cancelled = true;
-            pending.outcome = "failed";
-        }
+        fail_pending_locked();
         changed_.notify_all();
         const auto all_closed = [&] {
             return std::none_of(devices_.begin(), devices_.end(),

@@ -149,6 +149,8 @@ private:
     void unbind_locked(Device& device, const std::string& why);
     bool settled_locked(const Device& device) const;
     void mark_dead_locked(Device& device, const std::string& reason);
+    // Every action still waiting for its outcome fails (cancelled).
+    void fail_pending_locked();
     Device* device_of_locked(const std::shared_ptr<DeviceConnection>& connection);
     void watch_processes();
     void emit_locked(const DeviceEvent& event);
