@@ -2,6 +2,7 @@
 #include <SWI-Prolog.h>
 #include <pthread.h>
 #include <signal.h>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -49,6 +50,7 @@ struct Options {
     std::vector<std::string> devices;  // --device NAME=COMMAND
     double action_timeout = 30;        // seconds; 0: no limit
     std::string trace_path;
+    bool trace_append = false;  // --trace-append: add to the file instead of emptying it
     std::string log_level = "info";
     int exog_port = -1;  // off unless given
     em::ExogServerConfig exog_limits;
@@ -136,7 +138,11 @@ void add_options(CLI::App& app, Options& options) {
         ->group("Exogenous events");
 
     const char* output = "Output";
-    app.add_option("--trace", options.trace_path, "Write the trace (JSON lines) to FILE; - for stdout")
+    app.add_option("--trace", options.trace_path,
+                   "Write the trace (JSON lines, docs/trace.md) to FILE, emptied first; - for stdout")
+        ->group(output);
+    app.add_flag("--trace-append", options.trace_append,
+                 "Add to the --trace file instead of emptying it (each run begins with its start record)")
         ->group(output);
     app.add_option("--log-level", options.log_level, "Logging on stderr: error, warn, info, debug")
         ->check(CLI::IsMember({"error", "warn", "info", "debug"}))
@@ -373,6 +379,34 @@ foreign_t pl_daemon_halt(term_t status_term) {
     return TRUE;
 }
 
+// The trace's `start` record: version, files, controller (or program),
+// projector, pid and the ports (docs/trace.md).
+void write_start_record(trace::TraceWriter& trace, const Options& options, const em::EnvironmentManager& environment,
+                        const em::ExogServer* exog_server) {
+    if (!trace.enabled()) return;
+    std::string projector = options.projector;
+    try {
+        prolog::Frame frame;
+        const prolog::Predicate current("projector", "current_projector", 1);
+        term_t args = PL_new_term_refs(1);
+        char* name = nullptr;
+        if (current.call(args) && PL_get_atom_chars(args, &name)) projector = name;
+    } catch (const prolog::PrologError& error) {
+        log::debug("trace") << "no projector name for the start record: " << error.what();
+    }
+    nlohmann::ordered_json files = nlohmann::ordered_json::array();
+    for (const std::string& file : options.files) files.push_back(std::filesystem::absolute(file).string());
+    nlohmann::ordered_json ports = {{"em", environment.port()}};
+    if (exog_server) ports["exog"] = exog_server->port();
+    nlohmann::ordered_json fields = {{"term", "start"}, {"version", INDIGOLOGD_VERSION}, {"files", files}};
+    if (!options.cycle.controller.empty()) fields["controller"] = options.cycle.controller;
+    if (!options.cycle.program.empty()) fields["program"] = options.cycle.program;
+    fields["projector"] = projector.empty() ? "bat" : projector;
+    fields["pid"] = static_cast<long>(getpid());
+    fields["ports"] = ports;
+    trace.record("start", std::move(fields));
+}
+
 int run(const Options& options, const char* argv0) {
     log::Level level = log::Level::info;
     log::parse_level(options.log_level, level);
@@ -402,7 +436,7 @@ int run(const Options& options, const char* argv0) {
     em::InternalDevice internal;
     cycle::SensingScript sensing;  // read with the Prolog reader (issue 12)
     try {
-        trace = std::make_unique<trace::TraceWriter>(options.trace_path);
+        trace = std::make_unique<trace::TraceWriter>(options.trace_path, options.trace_append);
         if (!options.sensing_script.empty()) sensing.load(options.sensing_script, internal);
     } catch (const std::exception& error) {
         log::error("usage") << error.what();
@@ -435,7 +469,6 @@ int run(const Options& options, const char* argv0) {
             environment = std::make_unique<em::EnvironmentManager>(em_config, &internal, &queue, device_event);
         }
         g_environment = environment.get();  // a signal now also cuts a device's start short
-        start_devices(*environment, options.devices);
     } catch (const std::exception& error) {
         log::error("em") << error.what();
         return kExitFault;
@@ -462,6 +495,18 @@ int run(const Options& options, const char* argv0) {
             return kExitUsage;
         }
     }
+    // The first record says what runs, so that a trace read alone (or
+    // appended to, --trace-append) tells which run its records belong to;
+    // the devices start after it, so that their records follow it.
+    write_start_record(*trace, options, *environment, exog_server.get());
+    try {
+        start_devices(*environment, options.devices);
+    } catch (const std::exception& error) {
+        log::error("em") << error.what();
+        return kExitFault;
+    }
+    // The internal device reports nothing: only the port and device processes wake a wait.
+    cycle.set_can_be_woken(exog_server != nullptr || !environment->device_names().empty());
     {
         std::lock_guard<std::recursive_mutex> lock(g_targets.mutex);
         g_targets.cycle = &cycle;

@@ -86,8 +86,10 @@ RunStatus Cycle::run(const CycleOptions& options) {
         log::error("cycle") << "no step possible and the program is not final: " << reason;
     }
     absorb_accepted_at_end();
-    log::info("cycle") << "run ended: " << to_string(status) << " after "
-                       << history_length_.load() << " actions";
+    log::info("cycle") << "run ended: " << to_string(status) << " after " << domain_actions_
+                       << " domain actions; history: " << history_length_.load() << " entries ("
+                       << exogenous_entries_ << " exogenous, " << system_entries_ << " system)"
+                       << (system_handled_ ? "; " + std::to_string(system_handled_) + " system actions handled" : "");
     if (on_finished_) {
         try {
             on_finished_();
@@ -228,8 +230,8 @@ bool Cycle::absorb(std::vector<em::ExogEvent> events) {
         prolog::put(history_, extended);
         // Port events arrive in canonical (writeq) text already.
         std::string text = event.kind == em::ExogEvent::Kind::device_code ? text_of(action) : event.text;
-        // One line per event would flood the log under a burst: the trace has them all.
-        log::debug("cycle") << "exogenous " << text << " (" << event.source << ")";
+        log::info("cycle") << "exogenous " << text << " from " << event.source << " entered the history";
+        ++exogenous_entries_;
         if (interrupt_to_record_) record_interrupt(event, text);
         trace_.exog(text, event.source, event.arrived);
         note_action(text);
@@ -286,6 +288,11 @@ void Cycle::absorb_accepted_at_end() {
 
 Cycle::StepKind Cycle::compute_step(term_t next_program, term_t next_history) {
     if (!queue_.begin_step(interrupt_)) return StepKind::interrupted;  // absorb them first
+    struct Watched {  // the watcher reports a step thinking for long
+        LongStepWatch& watch;
+        explicit Watched(LongStepWatch& w) : watch(w) { watch.begin(); }
+        ~Watched() { watch.end(); }
+    } watched(step_watch_);
     try {
         term_t final_args = PL_new_term_refs(2);
         prolog::put(final_args, program_);
@@ -326,6 +333,7 @@ bool Cycle::act(term_t next_program, term_t next_history) {
         is("abort_exec", 0) || is("break_exec", 0) || is("pause_exec", 0) ||
         is("reset_exec", 0)) {
         trace_.system(text_of(action));
+        ++system_handled_;
         prolog::put(program_, next_program);  // the action itself stays out of the history
     }
     if (is("sim", 1)) return true;
@@ -363,6 +371,7 @@ bool Cycle::act(term_t next_program, term_t next_history) {
         !call_with(application_action_, action)) {
         std::string text = text_of(action);
         trace_.system(text);
+        ++system_entries_;
         note_action(text);
         prolog::put(program_, next_program);
         prolog::put(history_, next_history);
@@ -393,6 +402,7 @@ void Cycle::execute_domain_action(term_t action, term_t history_with_action, ter
 
     em::ActionOutcome result = executor_.execute(order);
     note_action(order.action);
+    ++domain_actions_;
 
     std::string outcome = result.outcome;
     term_t value = PL_new_term_ref();
@@ -422,6 +432,8 @@ void Cycle::execute_domain_action(term_t action, term_t history_with_action, ter
         auto now = std::chrono::system_clock::now();
         for (term_t exog : {failed, abort}) {
             std::string text = text_of(exog);
+            log::info("cycle") << "exogenous " << text << " from internal entered the history";
+            ++exogenous_entries_;
             trace_.exog(text, "internal", now);
             note_action(text);
         }
@@ -504,7 +516,12 @@ void Cycle::record_interrupt(const em::ExogEvent& cause, const std::string& text
 void Cycle::wait_for_exogenous_event() {
     // Idle time: a good moment for an optional roll forward.
     roll_forward(can_roll_);
-    if (queue_.size() == 0) log::info("cycle") << "waiting for an exogenous action";
+    if (queue_.size() == 0) {
+        log::info("cycle") << "waiting for an exogenous action";
+        if (!can_be_woken_)
+            log::warn("cycle") << "nothing can send an exogenous action (no --exog-port, no device that "
+                                  "reports events): this wait lasts until SIGINT or SIGTERM";
+    }
     waiting_ = true;
     // A debug request is served without ending the wait: only an event that
     // enters the history (or halt, abort, a stop) does.
@@ -517,12 +534,17 @@ void Cycle::wait_for_exogenous_event() {
 
 void Cycle::hold_while_paused() {
     if (!paused_) return;
-    if (!pause_logged_) log::info("cycle") << "paused";
+    if (!pause_logged_) {
+        // Here the pause takes effect: no step is computed until resume.
+        log::info("cycle") << "paused after " << history_length_.load() << " history entries";
+        trace_.record("pause", {{"term", "pause"}, {"history_length", history_length_.load()}});
+    }
     pause_logged_ = true;
     // Returns also for a request (halt, abort, debug), obeyed paused or not.
     queue_.wait_while([this] { return paused_.load() && !stop_requested(); });
     if (!paused_ && !stop_requested()) {
         log::info("cycle") << "resumed";
+        trace_.record("resume", {{"term", "resume"}, {"history_length", history_length_.load()}});
         pause_logged_ = false;
     }
 }
@@ -533,17 +555,23 @@ void Cycle::snapshot(term_t history) {
     std::string past = text_of(history);
     log::info("debug") << "program: " << program;
     log::info("debug") << "history: " << past;
-    nlohmann::ordered_json fluents = nlohmann::ordered_json::array();
+    // Fluent text -> value text: {"loc":"kitchen"}, from the projector's
+    // Fluent-Value pairs.
+    nlohmann::ordered_json fluents = nlohmann::ordered_json::object();
     try {
         term_t args = PL_new_term_refs(2);
         prolog::put(args, history);
         if (debug_snapshot_.call(args)) {
             term_t tail = PL_copy_term_ref(args + 1);
             term_t pair = PL_new_term_ref();
+            term_t fluent = PL_new_term_ref();
+            term_t value = PL_new_term_ref();
             while (PL_get_list(tail, pair, tail)) {
-                std::string text = text_of(pair);
-                log::info("debug") << "  " << text;
-                fluents.push_back(text);
+                if (!PL_get_arg(1, pair, fluent) || !PL_get_arg(2, pair, value)) continue;
+                const std::string name = text_of(fluent);
+                const std::string reading = text_of(value);
+                log::info("debug") << "  " << name << " = " << reading;
+                fluents[name] = reading;
             }
         }
     } catch (const PrologError& error) {

@@ -15,6 +15,7 @@
 
 #include "cycle/cycle_control.hpp"
 #include "cycle/exog_queue.hpp"
+#include "cycle/long_step_watch.hpp"
 #include "cycle/run_status.hpp"
 #include "em/action_executor.hpp"
 #include "prolog/predicate.hpp"
@@ -44,6 +45,10 @@ public:
     // Any thread (e.g. on SIGTERM): end the run cleanly as soon as possible,
     // aborting the step being computed.
     void request_stop();
+
+    // Whether anything can send an exogenous event (the port, a device
+    // process): when nothing can, a wait is said to be endless (a warning).
+    void set_can_be_woken(bool can) { can_be_woken_ = can; }
 
     void pause() override;
     void resume() override;
@@ -99,6 +104,16 @@ private:
     bool abort_requested_ = false;  // by the port: the program becomes ?(false)
     bool pause_logged_ = false;
     std::atomic<long> history_length_{0};
+    // What the history holds, for the last log line: domain actions
+    // executed, exogenous events, system actions kept in it
+    // (stop_interrupts, ...); and the system actions handled outside it
+    // (wait, debug_exec, ...).
+    long domain_actions_ = 0;
+    long exogenous_entries_ = 0;
+    long system_entries_ = 0;
+    long system_handled_ = 0;
+    bool can_be_woken_ = true;
+    LongStepWatch step_watch_;
     mutable std::mutex recent_mutex_;
     std::deque<std::string> recent_actions_;
 

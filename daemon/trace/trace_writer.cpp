@@ -9,13 +9,13 @@
 
 namespace indigologd::trace {
 
-TraceWriter::TraceWriter(const std::string& path) : path_(path), name_(path == "-" ? "stdout" : path) {
+TraceWriter::TraceWriter(const std::string& path, bool append) : path_(path), name_(path == "-" ? "stdout" : path) {
     if (path.empty()) return;
     if (path == "-") {
         out_ = stdout;
         return;
     }
-    out_ = std::fopen(path.c_str(), "a");
+    out_ = std::fopen(path.c_str(), append ? "a" : "w");
     if (!out_) throw std::runtime_error("cannot open trace file " + path + ": " + std::strerror(errno));
     owns_ = true;
 }

@@ -1,5 +1,5 @@
 #pragma once
-// The trace: one JSON object per line, append-only, flushed per event, with
+// The trace: one JSON object per line, flushed per event, with
 // a monotonic sequence number (docs/trace.md). Every action executed, every
 // sensing outcome, every exogenous event and the end of the run are written
 // as they happen, so a tool can follow (`tail -f`) or replay a run.
@@ -23,8 +23,9 @@ namespace indigologd::trace {
 class TraceWriter {
 public:
     // path "-" writes to stdout; an empty path keeps no trace (every call is a no-op).
+    // A file is emptied first (one trace, one run) unless `append` (--trace-append).
     // Throws std::runtime_error when the file cannot be opened.
-    explicit TraceWriter(const std::string& path);
+    explicit TraceWriter(const std::string& path, bool append = false);
     TraceWriter(const TraceWriter&) = delete;
     TraceWriter& operator=(const TraceWriter&) = delete;
     ~TraceWriter();

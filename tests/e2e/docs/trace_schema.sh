@@ -18,6 +18,17 @@ start_daemon domains/elevator/elevator.pl --controller 6
 send 'on(4).\ndebug\n' >/dev/null
 for _ in $(seq 1 100); do grep -q '"kind":"debug"' "$WORK/trace.jsonl" && break; sleep 0.1; done
 stop_daemon_with_halt
+mv "$WORK/trace.jsonl" "$WORK/debug.jsonl"
+traces+=("$WORK/debug.jsonl")
+
+# pause and resume from the port, taking effect between two steps.
+start_daemon tests/e2e/exog/slow_agent.pl --program 'while(true, [?(spin(0.05)), step(1)])'
+send 'pause\n' >/dev/null
+for _ in $(seq 1 100); do grep -q '"kind":"pause"' "$WORK/trace.jsonl" && break; sleep 0.1; done
+grep -q '"kind":"pause"' "$WORK/trace.jsonl" || fail "no pause record"
+send 'resume\n' >/dev/null
+for _ in $(seq 1 100); do grep -q '"kind":"resume"' "$WORK/trace.jsonl" && break; sleep 0.1; done
+stop_daemon_with_halt
 traces+=("$WORK/trace.jsonl")
 
 "$python" - "$schema" "${traces[@]}" <<'PY' || fail "a trace does not match the schema"
@@ -36,7 +47,8 @@ for path in sys.argv[2:]:
         assert record["seq"] == number, "%s:%d: seq %s" % (path, number, record["seq"])
         kinds.add(record["kind"])
     assert json.loads(lines[-1])["kind"] == "end", path + " does not end with an end record"
-expected = {"action", "exog", "system", "device", "debug", "end"}
+    assert json.loads(lines[0])["kind"] == "start", path + " does not begin with a start record"
+expected = {"start", "pause", "resume", "action", "exog", "system", "device", "debug", "end"}
 missing = expected - kinds
 assert not missing, "no record of kind %s in the traces" % sorted(missing)
 print("checked", len(sys.argv) - 2, "traces, kinds:", " ".join(sorted(kinds)))

@@ -10,7 +10,7 @@ print(" ".join(r["term"] for r in map(json.loads, open(sys.argv[1])) if r["kind"
 # 1. hello
 "$INDIGOLOGD" hello.pl 2>"$WORK/hello.err" || fail "hello.pl exited $?"
 grep -q "action 1: say(hello) \[internal\]" "$WORK/hello.err" || fail "hello: no say(hello)"
-grep -q "run ended: final after 1 actions" "$WORK/hello.err" || fail "hello: not final"
+grep -q "run ended: final after 1 domain actions" "$WORK/hello.err" || fail "hello: not final"
 
 # 3. sensing
 "$INDIGOLOGD" coffee.pl --controller 1 --sensing pot-empty.txt --trace "$WORK/run.jsonl" 2>"$WORK/c1.err" ||

@@ -63,7 +63,7 @@ kill -TERM "$daemon"
 wait "$daemon" || fail "debug run: exit $?"
 expect_eq "debug snapshots" 1 "$(grep -c '"kind":"debug"' "$trace")"
 grep -q '"kind":"debug".*"history":"\[debug_indi' "$trace" || fail "snapshot without the request"
-grep -q '"fluents":\[.*"floor-5"' "$trace" || fail "snapshot without fluent values"
+grep -q '"fluents":{.*"floor":"5"' "$trace" || fail "snapshot without fluent values"
 expect_eq "debug actions" "down open off(2) close up up up open off(5) close" "$(trace_terms action "$trace")"
 grep -q '"kind":"end",.*"status":"halted"' "$trace" || fail "debug run end: $(tail -1 "$trace")"
 # break_indi while waiting pauses the agent (break_exec) until `resume`

@@ -9,7 +9,7 @@ timeout 20 "$INDIGOLOGD" "$DOMAIN" --program 'count(50)' --trace /dev/full >"$E2
 expect_eq "exit status with --trace /dev/full" 3 "$code"
 grep -q 'ERROR trace: cannot write the trace /dev/full: No space left on device' "$LOG" \
   || fail "no error naming /dev/full"
-grep -q 'run ended: halted after [0-9]* actions' "$LOG" || fail "the run did not end at the trace error"
+grep -q 'run ended: halted after [0-9]* domain actions' "$LOG" || fail "the run did not end at the trace error"
 if grep -q 'action 50:' "$LOG"; then fail "the run went on after the trace error"; fi
 
 # A long run to stdout read by head -1: head exits after the first record.

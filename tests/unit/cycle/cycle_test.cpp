@@ -153,7 +153,7 @@ TEST_F(CycleTest, DebugExecWritesASnapshot) {
     EXPECT_EQ(r.executed, "a b");
     EXPECT_TRUE(contains(r.trace, R"j("kind":"debug")j")) << r.trace;
     // The fluents' values after a: count was incremented once.
-    EXPECT_TRUE(contains(r.trace, R"j("fluents":["count-1")j")) << r.trace;
+    EXPECT_TRUE(contains(r.trace, R"j("fluents":{"count":"1")j")) << r.trace;
     EXPECT_TRUE(contains(r.trace, R"j("program":"[b]")j")) << r.trace;
 }
 
@@ -232,6 +232,12 @@ TEST_F(CycleTest, BreakExecPausesUntilResumed) {
     });
     EXPECT_EQ(r.status, cycle::RunStatus::final);
     EXPECT_EQ(r.executed, "a");
+    // The trace says when the pause took effect and when it ended.
+    const auto pause = r.trace.find(R"j("kind":"pause")j"), resume = r.trace.find(R"j("kind":"resume")j");
+    ASSERT_NE(pause, std::string::npos) << r.trace;
+    ASSERT_NE(resume, std::string::npos) << r.trace;
+    EXPECT_LT(pause, resume);
+    EXPECT_LT(resume, r.trace.find(R"j("kind":"action","term":"a")j")) << r.trace;
 }
 
 TEST_F(CycleTest, StopRequestEndsAWaitingRun) {

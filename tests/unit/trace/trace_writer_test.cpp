@@ -63,6 +63,35 @@ TEST_F(TraceWriterTest, NothingIsWrittenAfterTheEndRecord) {
     EXPECT_EQ(text.find("late"), std::string::npos) << text;
 }
 
+TEST_F(TraceWriterTest, ANewTraceEmptiesTheFileUnlessAppending) {
+    { std::ofstream(path_) << "{\"old\":1}\n"; }
+    {
+        TraceWriter trace(path_);  // --trace: one trace, one run
+        trace.system("fresh");
+    }
+    std::string text = slurp(path_);
+    EXPECT_EQ(text.find("old"), std::string::npos) << text;
+    EXPECT_EQ(lines(text), 1) << text;
+    {
+        TraceWriter trace(path_, true);  // --trace-append
+        trace.system("added");
+    }
+    text = slurp(path_);
+    EXPECT_NE(text.find("fresh"), std::string::npos) << text;
+    EXPECT_NE(text.find("added"), std::string::npos) << text;
+    EXPECT_EQ(lines(text), 2) << text;
+}
+
+TEST_F(TraceWriterTest, ReopenOfTheSameFileAppends) {
+    TraceWriter trace(path_);  // emptied at the start, never at a SIGHUP
+    trace.system("before");
+    EXPECT_EQ(trace.reopen(), "reopened the trace " + path_);
+    trace.system("after");
+    const std::string text = slurp(path_);
+    EXPECT_NE(text.find("before"), std::string::npos) << text;
+    EXPECT_NE(text.find("after"), std::string::npos) << text;
+}
+
 TEST_F(TraceWriterTest, ReopenGoesOnInANewFileOfTheSameName) {
     TraceWriter trace(path_);
     trace.system("first");
