@@ -41,10 +41,12 @@ inline void write(Level level, std::string_view component, std::string_view mess
         std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000);
     std::tm tm{};
     gmtime_r(&secs, &tm);
+    // ISO 8601 in UTC, as the trace's times: a log kept for days still says
+    // when each line was written, and lines up with the trace.
     char stamp[32];
-    std::strftime(stamp, sizeof stamp, "%H:%M:%S", &tm);
+    std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%S", &tm);
     std::lock_guard<std::mutex> lock(mutex);
-    std::fprintf(stderr, "%s.%03d %s %.*s: %.*s\n", stamp, millis, names[static_cast<int>(level)],
+    std::fprintf(stderr, "%s.%03dZ %s %.*s: %.*s\n", stamp, millis, names[static_cast<int>(level)],
                  static_cast<int>(component.size()), component.data(),
                  static_cast<int>(message.size()), message.data());
 }
