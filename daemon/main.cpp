@@ -30,6 +30,7 @@
 #include "prolog/predicate.hpp"
 #include "prolog/prolog_error.hpp"
 #include "prolog/runtime.hpp"
+#include "prolog/terms.hpp"
 #include "trace/trace_writer.hpp"
 
 namespace {
@@ -48,6 +49,7 @@ struct Options {
     std::string sensing_script;
     int em_port = -1;  // not given: the application's address, else any free port
     std::vector<std::string> devices;  // --device NAME=COMMAND
+    std::vector<std::string> routes;   // --route ACTION_PATTERN=NAME
     double action_timeout = 30;        // seconds; 0: no limit
     std::string trace_path;
     bool trace_append = false;  // --trace-append: add to the file instead of emptying it
@@ -102,6 +104,12 @@ void add_options(CLI::App& app, Options& options) {
     app.add_option("--device", options.devices,
                    "Start a device manager, NAME=COMMAND (a shell command; host=H port=P is appended, "
                    "or replaces {host} and {port}); replaces the application's device of that name")
+        ->group("Devices");
+    app.add_option("--route", options.routes,
+                   "Send the actions ACTION_PATTERN subsumes (a Prolog term: look(_)) to device NAME, "
+                   "ACTION_PATTERN=NAME, before the application's how_to_execute/3 (repeatable, first "
+                   "match wins); without it the only --device of an application with no "
+                   "how_to_execute/3 gets every action")
         ->group("Devices");
     app.add_option("--action-timeout", options.action_timeout,
                    "Seconds to wait for a device's sensing outcome before the action fails (0: no limit)")
@@ -225,6 +233,57 @@ void start_devices(em::EnvironmentManager& environment, const std::vector<std::s
         });
     }
     for (const em::DeviceSpec& spec : specs) environment.start_device(spec);
+}
+
+// --route PATTERN=NAME, in order, into execution_info's table. The pattern
+// may hold `=` itself (set(x=1)=lamp): the device is after the last one.
+// Throws CLI::ValidationError for a bad entry (exit 2).
+std::vector<std::string> install_routes(const std::vector<std::string>& routes) {
+    std::vector<std::string> names;
+    const prolog::Predicate add("execution_info", "add_cli_route", 2);
+    for (const std::string& entry : routes) {
+        const std::size_t eq = entry.rfind('=');
+        if (eq == 0 || eq == std::string::npos || eq + 1 == entry.size())
+            throw CLI::ValidationError("--route", "expects ACTION_PATTERN=NAME, not `" + entry + "`");
+        const std::string pattern = entry.substr(0, eq), name = entry.substr(eq + 1);
+        prolog::Frame frame;
+        term_t args = PL_new_term_refs(2);
+        try {
+            prolog::parse_term(pattern, args);
+        } catch (const prolog::PrologError& error) {
+            throw CLI::ValidationError("--route", "`" + pattern + "` is not a Prolog term: " + error.what());
+        }
+        if (!PL_put_atom_chars(args + 1, name.c_str()) || !add.call(args))
+            throw CLI::ValidationError("--route", "cannot add the route " + entry);
+        names.push_back(name);
+    }
+    return names;
+}
+
+// After the devices started: every --route names one of them (or
+// `internal`); the one --device of a run with no other device gets the
+// actions nothing else routes (execution_info:set_cli_default_device/1).
+// Returns false, logged, for a route to a device that does not run.
+bool settle_routes(const Options& options, const std::vector<std::string>& route_names,
+                   const em::EnvironmentManager& environment) {
+    const std::vector<std::string> running = environment.device_names();
+    for (const std::string& name : route_names) {
+        if (name == "internal" || std::find(running.begin(), running.end(), name) != running.end()) continue;
+        std::string known = "internal";
+        for (const std::string& device : running) known += ", " + device;
+        log::error("usage") << "--route names the device `" << name << "`, which does not run (devices: " << known
+                            << ")";
+        return false;
+    }
+    if (options.devices.size() == 1 && running.size() == 1) {
+        const std::string name = running.front();
+        prolog::Frame frame;
+        const prolog::Predicate set_default("execution_info", "set_cli_default_device", 1);
+        term_t args = PL_new_term_refs(1);
+        if (PL_put_atom_chars(args, name.c_str()) && set_default.call(args))
+            log::info("em") << "actions no rule routes go to " << name << ", the only device";
+    }
+    return true;
 }
 
 // The port a legacy main file asks the environment manager to listen on
@@ -412,6 +471,7 @@ int run(const Options& options, const char* argv0) {
     log::parse_level(options.log_level, level);
     log::set_level(level);
 
+    std::vector<std::string> route_names;  // the devices --route names
     try {
         prolog::Runtime::initialize(argv0);
         log::debug("indigologd") << "Prolog sources in " << prolog::Runtime::prolog_dir();
@@ -420,6 +480,7 @@ int run(const Options& options, const char* argv0) {
         prolog::Runtime::load_user_files(options.files);
         if (!options.cycle.controller.empty()) run_controller_entry(options.cycle.controller);
         if (!options.roll.empty()) call_projector("set_roll_policy", roll_policy_term(options.roll));
+        route_names = install_routes(options.routes);
     } catch (const prolog::PrologError& error) {
         log::error("load") << error.what();
         return kExitUsage;
@@ -505,6 +566,7 @@ int run(const Options& options, const char* argv0) {
         log::error("em") << error.what();
         return kExitFault;
     }
+    if (!settle_routes(options, route_names, *environment)) return kExitUsage;
     // The internal device reports nothing: only the port and device processes wake a wait.
     cycle.set_can_be_woken(exog_server != nullptr || !environment->device_names().empty());
     {

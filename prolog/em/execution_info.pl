@@ -4,7 +4,9 @@
             exog_from_code/2,         % +Code, -Action
             requested_devices/3,      % +Host, +Port, -Devices
             launch_device/3,          % +Name, +Host, +Port
-            app_device/3              % ?Device, ?Name, ?Generation
+            app_device/3,             % ?Device, ?Name, ?Generation
+            add_cli_route/2,          % +Pattern, +Device
+            set_cli_default_device/1  % +Device
           ]).
 /** <module> How high-level actions map to devices, and device data back
 
@@ -24,10 +26,35 @@ asks before and after it has an action executed.
 %   (2024-25 load_devices/1). Recorded by requested_devices/3.
 :- dynamic app_device/3.
 
+%!  cli_route(?Pattern, ?Device) is nondet.
+%!  cli_default_device(?Device) is semidet.
+%
+%   The command line's routing (issue 12): `--route PATTERN=NAME`, in the
+%   order given, and the one `--device` of a run whose application has
+%   no how_to_execute/3 (the daemon decides it is the only device).
+:- dynamic cli_route/2, cli_default_device/1.
+
+%!  add_cli_route(+Pattern, +Device) is det.
+%
+%   `--route Pattern=Device`: actions that Pattern (variables match
+%   anything: `look(_)`) subsumes go to Device, before anything the
+%   application says.
+add_cli_route(Pattern, Device) :-
+    assertz(cli_route(Pattern, Device)).
+
+%!  set_cli_default_device(+Device) is det.
+%
+%   Every action no --route names goes to Device, unless the application
+%   has how_to_execute/3 (then its rules route them).
+set_cli_default_device(Device) :-
+    retractall(cli_default_device(_)),
+    assertz(cli_default_device(Device)).
+
 %!  action_route(+Action, -Device, -Code) is det.
 %
-%   Device executes Action as the low-level Code, by the application's
-%   how_to_execute/3:
+%   Device executes Action as the low-level Code. First the command
+%   line's --route table (Code is the action itself); then the
+%   application's how_to_execute/3:
 %
 %     - An application that asked for devices in the 2002-2015 way gets
 %       the old environment manager's rule: the first how_to_execute/3
@@ -37,7 +64,13 @@ asks before and after it has an action executed.
 %       device is not there: the action fails, as it did).
 %     - Otherwise the first answer (its device named by its name when it
 %       is compound); with no clause, the embedded device `internal`
-%       executes the action itself (our own bare domains).
+%       executes the action itself (our own bare domains), or the only
+%       --device of the command line when there is one.
+action_route(Action, Device, Action) :-
+    cli_route(Pattern, Device0),
+    subsumes_term(Pattern, Action),
+    !,
+    Device = Device0.
 action_route(Action, Device, Code) :-
     current_predicate(user:how_to_execute/3),   % no exception per action when absent
     app_device(_, _, legacy),
@@ -57,6 +90,11 @@ action_route(Action, Device, Code) :-
     !,
     route_name(Wanted, Device),
     Code = Code0.
+action_route(Action, Device, Action) :-
+    cli_default_device(Device0),
+    \+ current_predicate(user:how_to_execute/3),
+    !,
+    Device = Device0.
 action_route(Action, internal, Action).
 
 %   The environment manager's name of a device term (unbound: internal).

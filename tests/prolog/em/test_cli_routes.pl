@@ -1,0 +1,42 @@
+% The command line's routing in action_route/3 (--route PATTERN=NAME and
+% the only --device): routes first, in order, by subsumption; the default
+% device only for an application without how_to_execute/3.
+:- use_module('../../../prolog/em/execution_info').
+:- begin_tests(cli_routes).
+
+cleanup :-
+    ( abolish(user:how_to_execute/3) -> true ; true ),
+    retractall(execution_info:cli_route(_, _)),
+    retractall(execution_info:cli_default_device(_)),
+    retractall(execution_info:app_device(_, _, _)).
+
+test(route_by_pattern_first_match, [setup(cleanup), cleanup(cleanup)]) :-
+    add_cli_route(look(2), arm),
+    add_cli_route(look(_), lamp),
+    action_route(look(1), D1, C1), D1-C1 == lamp-look(1),
+    action_route(look(2), D2, _), D2 == arm,
+    action_route(move, D3, _), D3 == internal.
+
+test(pattern_does_not_bind_the_action, [setup(cleanup), cleanup(cleanup)]) :-
+    add_cli_route(go(_, same), arm),
+    action_route(go(X, Y), D, C),
+    D == internal, var(X), var(Y), C = go(_, _).
+
+test(route_before_how_to_execute, [setup(cleanup), cleanup(cleanup)]) :-
+    assertz(user:how_to_execute(move, wheels, motor(move))),
+    add_cli_route(move, arm),
+    action_route(move, D, C),
+    D-C == arm-move.
+
+test(only_device_gets_everything_else, [setup(cleanup), cleanup(cleanup)]) :-
+    set_cli_default_device(robot),
+    add_cli_route(look(_), internal),
+    action_route(move, D1, _), D1 == robot,
+    action_route(look(1), D2, _), D2 == internal.
+
+test(only_device_not_over_how_to_execute, [setup(cleanup), cleanup(cleanup)]) :-
+    assertz(user:how_to_execute(move, wheels, move)),
+    set_cli_default_device(robot),
+    action_route(move, D, _), D == wheels.
+
+:- end_tests(cli_routes).
