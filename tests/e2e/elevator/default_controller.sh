@@ -12,8 +12,8 @@ expect_eq "actions" \
   "$(trace_terms action "$trace")"
 grep -q '"kind":"end","term":"\[\]","status":"final","history_length":15' "$trace" \
   || fail "no final end record: $(tail -1 "$trace")"
-# seq numbers are 1..N with no gap
+# seq numbers are 1..N with no gap (the start record, 15 actions, the end)
 seqs=$(sed -n 's/^{"seq":\([0-9]*\),.*/\1/p' "$trace" | paste -sd' ' -)
-expect_eq "seq" "$(seq -s' ' 1 16)" "$seqs"
+expect_eq "seq" "$(seq -s' ' 1 17)" "$seqs"
 grep -q 'action 15: open \[internal\]' "$E2E_TMP/log" || fail "actions not logged"
 pass "default elevator controller"
