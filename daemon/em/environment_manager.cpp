@@ -35,6 +35,10 @@ struct EnvironmentManager::Device {
     bool own_process = false;  // its connection comes from its own process group
     bool term_framed = false;  // its connection sent a frame in a term framing
     bool in_window = false;    // start_device() is waiting for it
+    // The process group of the process spawned for this start (0: not
+    // forked yet). Set on the io thread in the same handler as the fork, so
+    // an accept handler (same thread) never sees the child without it.
+    pid_t spawned_group = 0;
     std::chrono::steady_clock::time_point bound_at{};
 };
 
@@ -220,15 +224,19 @@ void EnvironmentManager::accept_next() {
         // Who is calling: a process of the device being started, or not? The
         // kernel's tables tell, for the processes we started ourselves.
         pid_t group = 0;
+        bool not_forked_yet = false;
         {
             std::lock_guard<std::mutex> lock(mutex_);
             if (!awaiting_.empty()) {
                 const Device& front = *devices_.at(awaiting_.front());
-                if (front.process) group = front.process->pid();
+                group = front.spawned_group;
+                not_forked_yet = !front.spec.command.empty() && group <= 0;
             }
         }
         std::optional<bool> from_group;
-        if (group > 0) {
+        if (not_forked_yet) {
+            from_group = false;  // the device we spawn does not exist yet: not its connection
+        } else if (group > 0) {
             boost::system::error_code e1, e2;
             const auto remote = socket.remote_endpoint(e1);
             const auto local = socket.local_endpoint(e2);
@@ -278,14 +286,19 @@ void EnvironmentManager::on_accepted(std::shared_ptr<DeviceConnection> connectio
             return;
         }
         Device* front = awaiting_.empty() ? nullptr : devices_.at(awaiting_.front()).get();
-        const bool same_group = front && front->process && front->process->pid() == group;
-        if (front && same_group && from_group == false) {
+        const bool same_group = front && group > 0 && front->spawned_group == group;
+        // A device we spawn is only ever bound to a connection of its own
+        // processes (before its fork, nobody's is); one started some other
+        // way (no command) by order alone.
+        const bool stranger =
+            front && !front->spec.command.empty() && (!same_group || from_group == false);
+        if (stranger) {
             // Not the device we started: only its secret could make it so.
             log::warn("em") << "device port: connection from " << connection->peer()
                             << " is not from the processes of device " << front->spec.name
                             << " (starting): not taken for it";
         }
-        if (front && !(same_group && from_group == false)) {
+        if (front && !stranger) {
             awaiting_.erase(awaiting_.begin());
             bind_locked(*front, connection);
             front->own_process = same_group && from_group == true;
@@ -578,6 +591,7 @@ bool EnvironmentManager::start_device(const DeviceSpec& spec, const std::functio
         device->verified = false;
         device->term_framed = false;
         device->in_window = true;
+        device->spawned_group = 0;
         ++windows_open_;
         awaiting_.push_back(spec.name);
         log::info("em") << "device " << spec.name << " starting: " << command;
@@ -615,9 +629,14 @@ bool EnvironmentManager::start_device(const DeviceSpec& spec, const std::functio
             auto spawned = std::make_shared<std::promise<std::unique_ptr<DeviceProcess>>>();
             auto future = spawned->get_future();
             const bool inherit = config_.children_inherit_stdin;
-            asio::post(io_->context, [spawned, command, inherit, token] {
+            asio::post(io_->context, [this, device, spawned, command, inherit, token] {
                 try {
-                    spawned->set_value(DeviceProcess::spawn(command, inherit, token));
+                    auto process = DeviceProcess::spawn(command, inherit, token);
+                    {
+                        std::lock_guard<std::mutex> lock(mutex_);
+                        device->spawned_group = process->pid();  // the keeper shell leads the group
+                    }
+                    spawned->set_value(std::move(process));
                 } catch (...) {
                     spawned->set_exception(std::current_exception());
                 }

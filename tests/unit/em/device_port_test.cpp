@@ -11,6 +11,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
@@ -243,6 +244,41 @@ TEST(DevicePort, LegacyImpostorInTheWindowIsNotTakenForTheSpawnedDevice) {
     EXPECT_TRUE(impostor.closed_by_peer(2s));
     EXPECT_EQ(em.execute(order("old", "look(1)")).outcome, "real");
     EXPECT_TRUE(sink.codes().empty());
+}
+
+TEST(DevicePort, LegacyImpostorBeforeTheForkIsNotTakenForTheSpawnedDevice) {
+    // A stranger that connects the moment the port listens, before the EM
+    // has forked the device (the fork comes after the listen): there is no
+    // process of the device yet, so the connection cannot be its own. It
+    // used to be bound by start order (the process was not known yet).
+    // Whether the stranger beats the fork is up to the scheduler: several
+    // starts, each of which must keep the stranger out.
+    for (int round = 0; round < 6; ++round) {
+        SCOPED_TRACE("round " + std::to_string(round));
+        Sink sink;
+        EnvironmentManager em(config(), nullptr, &sink);
+        std::atomic<bool> stop{false};
+        std::unique_ptr<TestClient> impostor;
+        std::thread stranger([&] {
+            const auto t0 = Clock::now();
+            while (!stop && elapsed_ms(t0) < 3000) {
+                try {
+                    impostor = std::make_unique<TestClient>(em.port());
+                    return;
+                } catch (const std::exception&) {
+                }
+            }
+        });
+        const bool started =
+            em.start_device(spec("old", "sleep 0.2; exec " + kSimulator + " framing=legacy default=real"));
+        stop = true;
+        stranger.join();
+        EXPECT_TRUE(started);
+        ASSERT_TRUE(impostor != nullptr);
+        EXPECT_TRUE(impostor->closed_by_peer(2s));
+        EXPECT_EQ(em.execute(order("old", "look(1)")).outcome, "real");
+        EXPECT_TRUE(sink.codes().empty());
+    }
 }
 
 TEST(DevicePort, SpawnedLegacyDeviceIsTakenWithoutWaiting) {
