@@ -49,7 +49,7 @@ cd "$source_dir"
 cat >"$tmp/main.pl" <<PL
 :- consult('$source_dir/domains/wumpus/wumpus').
 wumpus_config(batch, $size, $ppits, $golds, random).
-how_to_execute(A, wumpus, A) :- prim_action(A), \\+ exog_action(A).
+how_to_execute(A, wumpus, D) :- wumpus_device_action(A, D).
 PL
 if [ -n "$controller" ]; then
   case $controller in *[!a-z0-9_]*) echo "wumpus-batch: bad controller '$controller'" >&2; exit 2 ;; esac

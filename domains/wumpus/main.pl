@@ -59,6 +59,13 @@ wumpus_device_executable(Exe) :-
     absolute_file_name(Exe0, Exe).
 wumpus_device_executable('indigolog-wumpus').
 
-how_to_execute(A, wumpus, A) :-
-    prim_action(A),
-    \+ exog_action(A).
+how_to_execute(A, wumpus, D) :-
+    wumpus_device_action(A, D).
+
+% The controller: $INDIGOLOG_WUMPUS_CONTROLLER (1 safe, 2 risk-aware),
+% else wumpus.pl's default.
+:- (   getenv('INDIGOLOG_WUMPUS_CONTROLLER', C),
+       atom_number(C, N)
+   ->  retractall(controller(_)), assertz(controller(N))
+   ;   true
+   ).

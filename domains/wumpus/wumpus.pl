@@ -40,6 +40,7 @@
 :- discontiguous proc/2, causes/4, settles/5, rejects/5, poss/2.
 
 :- ensure_loaded(wumpus_path).
+:- use_module(wumpus_risk).
 
                  /* The grid */
 
@@ -109,6 +110,7 @@ fun_fluent(shotDir).
 fun_fluent(isPit(L)) :- location(L).
 fun_fluent(isGold(L)) :- location(L).
 fun_fluent(visited(L)) :- location(L).
+fun_fluent(breeze(L)) :- location(L).
 
 initially(locAgent, loc(1, 1)).
 initially(dirAgent, right).
@@ -124,6 +126,7 @@ initially(isPit(L), V) :-
     ( L == loc(1, 1) -> V = false ; member(V, [false, true]) ).
 initially(isGold(L), V) :- location(L), member(V, [false, true]).
 initially(visited(L), false) :- location(L).
+initially(breeze(L), V) :- location(L), member(V, [0, 1]).
 
 cache(_) :- fail.
 
@@ -131,6 +134,7 @@ cache(_) :- fail.
 
 prim_action(enter).
 prim_action(moveFwd).
+prim_action(riskFwd).
 prim_action(turn).
 prim_action(shootFwd).
 prim_action(pickGold).
@@ -144,6 +148,9 @@ exog_action(scream).
 
 poss(enter, inDungeon = false).
 poss(moveFwd, and(inDungeon = true, safe_forward)).
+% riskFwd: the device's moveFwd onto a square not known safe (the
+% risk-aware controller's gamble; wumpus_device_action/2).
+poss(riskFwd, and(inDungeon = true, some(l, location, ahead(locAgent, dirAgent, l)))).
 poss(turn, inDungeon = true).
 poss(shootFwd, and(inDungeon = true, hasArrow = true)).
 poss(pickGold, and(inDungeon = true, isGold(locAgent) = true)).
@@ -156,6 +163,7 @@ poss(A, true) :- exog_action(A).
 causes(enter, inDungeon, true, true).
 causes(climb, inDungeon, false, true).
 causes(moveFwd, locAgent, L, ahead(locAgent, dirAgent, L)).
+causes(riskFwd, locAgent, L, ahead(locAgent, dirAgent, L)).
 causes(turn, dirAgent, D, clockwise(dirAgent, D)).
 causes(shootFwd, hasArrow, false, true).
 causes(shootFwd, shotFrom, L, locAgent = L).
@@ -172,6 +180,13 @@ senses(senseGold).
 % Glitter: gold here or not.
 settles(senseGold, 1, isGold(L), true, locAgent = L).
 settles(senseGold, 0, isGold(L), false, locAgent = L).
+% Sensing at all: the agent is alive, so here is no pit and no live
+% Wumpus (what a risky step that did not kill teaches).
+settles(senseGold, _, isPit(L), false, locAgent = L).
+rejects(senseGold, _, locWumpus, L, and(aliveWumpus = true, locAgent = L)).
+% The breeze felt here, kept (the risk library counts the constraints).
+settles(senseBreeze, 1, breeze(L), 1, locAgent = L).
+settles(senseBreeze, 0, breeze(L), 0, locAgent = L).
 % No breeze: no pit next door. A breeze with every neighbour but one known
 % pit-free: a pit there.
 settles(senseBreeze, 0, isPit(L), false, adjacent(locAgent, L)).
@@ -215,17 +230,36 @@ proc(hunt_next(A),
 % Unsure: no pit, not visited, but maybe the Wumpus. An arrow shot along
 % a line through it makes it safe: the Wumpus dies or is not there.
 proc(unsure(L), and(isPit(L) = false, and(visited(L) = false, neg(know(safe(L)))))).
-proc(gamble_line(X, D), and(location(X), and(unsure(X), inDir(locAgent, X, D)))).
+% The unsure squares are collected once (one findall_known over the
+% grid); which lie in line with what is plain Prolog over that list.
+proc(unsure_squares(U), findall_known(l, and(location(l), unsure(l)), U)).
+proc(gamble_line(D),
+     and(unsure_squares(U), apply(some_in_dir, [locAgent, U, D]))).
 proc(gamble_next(A),
+     and(unsure_squares(U),
+         and(safe_squares(S),
+             and(apply(squares_in_line, [S, U, T]),
+                 apply(first_move, [plan_explore, locAgent, dirAgent, T, S, A]))))).
+% The whole way home, planned once (the interrupts have stopped: nothing
+% can change it).
+proc(home_plan(P),
      and(safe_squares(S),
-         and(findall_known(l, and(location(l),
-                                  and(safe(l), and(location(X),
-                                                   and(unsure(X), inDir(l, X, _))))),
-                           T),
-             apply(first_move, [plan_explore, locAgent, dirAgent, T, S, A])))).
-proc(home_next(A),
-     and(safe_squares(S),
-         apply(first_move, [plan_path, locAgent, dirAgent, [loc(1, 1)], S, A]))).
+         apply(plan_path, [locAgent, dirAgent, [loc(1, 1)], S, P]))).
+
+% The risk-aware controller's knowledge, gathered with findall_known, and
+% its plan: walk to a safe square next to the frontier square worth the
+% risk (wumpus_risk.pl), face it, shoot through it when that pays, else
+% step onto it.
+proc(risk_plan(P),
+     and(findall_known(l, and(location(l), visited(l) = true), V),
+         and(findall_known(l, and(location(l), breeze(l) = 1), B),
+             and(findall_known(l, and(location(l), isPit(l) = false), F),
+                 and(findall_known(l, and(location(l), isPit(l) = true), K),
+                     and(findall_known(l, and(location(l), neg(know(neg(locWumpus = l)))), W),
+                         and(safe_squares(S),
+                             apply(risk_step_plan,
+                                   [locAgent, dirAgent, hasArrow, aliveWumpus,
+                                    V, B, F, K, W, S, P])))))))).
 
                  /* Programs */
 
@@ -234,25 +268,91 @@ proc(sense_here, [smell, senseBreeze, senseGold]).
 proc(explore, pi(a, [?(explore_next(a)), a])).
 proc(hunt, pi(a, [?(hunt_next(a)), a])).
 proc(gamble_walk, pi(a, [?(gamble_next(a)), a])).
-proc(go_home, while(neg(locAgent = loc(1, 1)), pi(a, [?(home_next(a)), a]))).
+proc(gamble_shot, pi(d, [?(gamble_line(d)), face(d), shootFwd, smell])).
+proc(go_home, pi(p, [?(home_plan(p)), p])).
+proc(risk_step, pi(p, [?(risk_plan(p)), p])).
 
-proc(mainControl(1),
-     [ enter,
-       prioritized_interrupts(
-           [ interrupt(d, and(inDungeon = true,
-                              and(hasGold = false, and(hasArrow = true, wumpus_in_dir(d)))),
-                       [face(d), shootFwd]),
-             interrupt(and(inDungeon = true, isGold(locAgent) = true), pickGold),
-             interrupt(and(inDungeon = true, visited(locAgent) = false), sense_here),
-             interrupt(and(inDungeon = true, hasGold = false), explore),
-             interrupt(and(inDungeon = true, and(hasGold = false, hasArrow = true)), hunt),
-             interrupt([d, x], and(inDungeon = true,
-                                   and(hasGold = false, and(hasArrow = true, gamble_line(x, d)))),
-                       [face(d), shootFwd, smell]),
-             interrupt(and(inDungeon = true, and(hasGold = false, hasArrow = true)), gamble_walk),
-             interrupt(inDungeon = true, [go_home, climb])
-           ])
-     ]).
+% The exploring interrupts: they stop (stop_interrupts) when none can
+% move, then the agent goes home along one planned path and climbs out.
+explore_interrupts(
+    [ interrupt(d, and(inDungeon = true,
+                       and(hasGold = false, and(hasArrow = true, wumpus_in_dir(d)))),
+                [face(d), shootFwd]),
+      interrupt(and(inDungeon = true, isGold(locAgent) = true), pickGold),
+      interrupt(and(inDungeon = true, visited(locAgent) = false), sense_here),
+      interrupt(and(inDungeon = true, hasGold = false), explore),
+      interrupt(and(inDungeon = true, and(hasGold = false, hasArrow = true)), hunt),
+      % (the test in the body: a condition must be decidable negated too)
+      interrupt(and(inDungeon = true, and(hasGold = false, hasArrow = true)), gamble_shot),
+      interrupt(and(inDungeon = true, and(hasGold = false, hasArrow = true)), gamble_walk)
+    ]).
+
+% Controller 1, safe: only ever onto squares known safe.
+proc(mainControl(1), [enter, prioritized_interrupts(L), go_home, climb]) :-
+    explore_interrupts(L).
+% Controller 2, risk-aware: when nothing safe is left, a risky step when
+% its expected value beats going home (wumpus_risk.pl).
+proc(mainControl(2), [enter, prioritized_interrupts(L), go_home, climb]) :-
+    explore_interrupts(L0),
+    append(L0, [interrupt(and(inDungeon = true, hasGold = false), risk_step)], L).
 
 proc(main, mainControl(N)) :- controller(N), !.
 proc(main, mainControl(1)).
+
+%!  wumpus_device_action(+A, -DeviceAction) is semidet.
+%
+%   What the device is asked to do for the domain action A (riskFwd is
+%   the device's moveFwd).
+wumpus_device_action(riskFwd, moveFwd) :- !.
+wumpus_device_action(A, A) :-
+    prim_action(A),
+    \+ exog_action(A).
+
+% Helpers of the conditions (apply/2).
+
+% some_in_dir(+From, +Squares, -D): some square of Squares lies straight
+% ahead of From facing D.
+% (Helpers called with inputs not yet bound fail: the projector may try
+% a condition's parts in any order.)
+some_in_dir(From, Squares, D) :-
+    ground(From-Squares),
+    direction(D),
+    once(( member(X, Squares), in_dir(From, X, D) )).
+
+% squares_in_line(+Safe, +Squares, -T): the squares of Safe with some
+% square of Squares in line.
+squares_in_line(Safe, Squares, T) :-
+    ground(Safe-Squares),
+    include([L]>>once(( member(X, Squares), in_dir(L, X, _) )), Safe, T).
+
+% risk_step_plan(+Loc, +Dir, +HasArrow, +Alive, +Visited, +Breezy,
+% +PitFree, +Pits, +WumpusCands, +Safe, -Plan): the actions of the risky
+% step worth taking, if any (wumpus_risk:risk_choice/4).
+risk_step_plan(Loc, Dir, HasArrow, Alive, V, B, F, K, W, Safe, Plan) :-
+    ground(t(Loc, Dir, HasArrow, Alive, V, B, F, K, W, Safe)),
+    gridSize(N),
+    pit_prior(P),
+    risk_choice(k(N, P, V, B, F, K, W, Alive), HasArrow, step(X, Shoot), _),
+    findall(A-D, ( member(A, Safe), direction(D), ahead(A, D, X) ), Sides),
+    pairs_keys(Sides, Starts),
+    plan_path(Loc, Dir, Starts, Safe, Path),
+    walk(Path, Loc, Dir, End, EndDir),
+    memberchk(End-D, Sides),
+    turns(EndDir, D, Turns),
+    (   Shoot == true -> Last = [shootFwd, smell] ; Last = [riskFwd] ),
+    append([Path, Turns, Last], Plan).
+
+walk([], L, D, L, D).
+walk([moveFwd|As], L, D, L2, D2) :- ahead(L, D, L1), walk(As, L1, D, L2, D2).
+walk([turn|As], L, D, L2, D2) :- clockwise(D, D1), walk(As, L, D1, L2, D2).
+
+turns(D, D, []) :- !.
+turns(D0, D, [turn|Ts]) :- clockwise(D0, D1), turns(D1, D, Ts).
+
+pit_prior(P) :-
+    current_predicate(wumpus_config/5),
+    wumpus_config(_, _, PPits, _, _),
+    number(PPits), PPits > 0, PPits < 100,
+    !,
+    P is PPits / 100.
+pit_prior(0.1).

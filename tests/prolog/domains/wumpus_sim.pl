@@ -77,6 +77,9 @@ execute(enter, s(Z, W, Wa, P, G, _, _, _, Ar, Got, Al, _),
 execute(_, S, S, failed) :-
     arg(8, S, false),
     !.
+execute(riskFwd, S0, S, Out) :-
+    !,
+    execute(moveFwd, S0, S, Out).
 execute(turn, s(Z, W, Wa, P, G, L, D, I, Ar, Got, Al, C),
         s(Z, W, Wa, P, G, L, D1, I, Ar, Got, Al, C), ok) :-
     !,

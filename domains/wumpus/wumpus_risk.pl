@@ -1,0 +1,178 @@
+:- module(wumpus_risk,
+          [ frontier_risks/3,
+            pit_probabilities/5,
+            risk_choice/4,
+            risk_value/1
+          ]).
+/** <module> How dangerous the squares next to the explored region are
+
+The risk-aware Wumpus controller (domains/wumpus/wumpus.pl, controller 2)
+asks this library, when no square is known safe any more, how likely each
+frontier square (unvisited, next to a visited one) is to hold a pit or the
+Wumpus, and which one to step onto, if any.
+
+Pits: every square but the entrance holds a pit with the prior probability
+P (the generator's ppits/100), independently. The percepts constrain them:
+a breezy visited square has at least one pit among its neighbours (the
+squares next to a visited square without a breeze are known pit-free
+already, the projector says so). The pit probabilities of the squares
+these constraints mention are computed exactly, by enumerating the pit
+configurations consistent with the constraints, weighted by the prior;
+the squares fall into independent groups (those linked by a common breezy
+neighbour), each enumerated on its own with pruning, so the cost is that
+of the largest group, not of the whole frontier.
+
+Wumpus: one, on a square that is not a pit, uniformly among those. The
+projector's possible values of locWumpus (the candidates the stenches and
+the arrow left) are weighed by the probability of holding no pit, which
+is the generator's coupling (the Wumpus never sits in a pit) taken square
+by square: P(Wumpus at x) is proportional to 1 - P(pit at x) over the
+candidates. (This is exact when the candidates and the constrained pit
+groups do not overlap, an approximation otherwise.)
+
+Squares are loc(X, Y) on an N×N grid, as in wumpus.pl.
+*/
+
+:- use_module(library(lists)).
+:- use_module(library(pairs)).
+:- use_module(library(ordsets)).
+:- use_module(library(apply)).
+
+%!  risk_value(-V) is det.
+%
+%   The points the agent expects to gain by surviving one risky step
+%   (going on exploring with a chance at the gold), against 1000 for dying.
+%   A risky step pays when (1 - Pd) * V > Pd * 1000, i.e. Pd below
+%   V / (V + 1000): 0.31 for V = 450. The value is set a priori, as about
+%   half the gold's 1000 (the gold is beyond the frontier, and one risky
+%   step is often followed by another), not fitted to any set of worlds.
+risk_value(450).
+
+%!  pit_probabilities(+N, +PPit, +Breezy, +KnownFree, -Probs) is det.
+%
+%   Probs is a list Square-P for every square mentioned by a breeze
+%   constraint whose pit status is unknown: Breezy are the visited squares
+%   that felt a breeze, KnownFree the squares known to be pit-free
+%   (visited ones included), N the grid size, PPit the prior.
+pit_probabilities(N, PPit, Breezy, KnownFree, Probs) :-
+    sort(KnownFree, Free),
+    foldl(breeze_constraint(N, Free), Breezy, [], Cs0),
+    sort(Cs0, Cs),
+    components(Cs, Groups),
+    foldl(group_probabilities(PPit), Groups, [], Probs0),
+    keysort(Probs0, Probs).
+
+breeze_constraint(N, Free, B, Cs0, Cs) :-
+    findall(L, ( neighbour(N, B, L), \+ ord_memberchk(L, Free) ), Ls0),
+    sort(Ls0, Ls),
+    (   Ls == []
+    ->  Cs = Cs0        % inconsistent with the knowledge; ignore
+    ;   Cs = [Ls|Cs0]
+    ).
+
+neighbour(N, loc(X, Y), loc(X1, Y1)) :-
+    member(DX-DY, [1-0, -1-0, 0-1, 0-(-1)]),
+    X1 is X + DX, Y1 is Y + DY,
+    X1 >= 1, X1 =< N, Y1 >= 1, Y1 =< N.
+
+% components(+Constraints, -Groups): Groups, each g(Squares, Constraints),
+% the constraints linked by common squares.
+components([], []).
+components([C|Cs], [g(Sq, Group)|Groups]) :-
+    grow(C, Cs, [C], Group, Rest),
+    append(Group, Sq0), sort(Sq0, Sq),
+    components(Rest, Groups).
+
+grow(Squares, Cs, Acc, Group, Rest) :-
+    partition([C]>>(ord_intersect(C, Squares)), Cs, In, Out),
+    (   In == []
+    ->  Group = Acc, Rest = Cs
+    ;   foldl([C, S0, S]>>ord_union(S0, C, S), In, Squares, Squares1),
+        append(Acc, In, Acc1),
+        grow(Squares1, Out, Acc1, Group, Rest)
+    ).
+
+% Exact marginals of one group: enumerate the squares in order; a
+% constraint is checked as soon as its last square is assigned.
+group_probabilities(PPit, g(Squares, Cs), Probs0, Probs) :-
+    length(Squares, K),
+    numlist(1, K, Is),
+    pairs_keys_values(Indexed, Squares, Is),
+    maplist(constraint_indices(Indexed), Cs, ICs),
+    findall(W-Pits, enumerate(Is, ICs, PPit, [], 1.0, W, Pits), Configs),
+    foldl([W-_, Z0, Z]>>(Z is Z0 + W), Configs, 0.0, Z),
+    foldl(square_probability(Configs, Z), Indexed, Probs0, Probs).
+
+constraint_indices(Indexed, C, Last-Is) :-
+    maplist([S, I]>>memberchk(S-I, Indexed), C, Is0),
+    sort(Is0, Is),
+    last(Is, Last).
+
+enumerate([], _, _, Pits, W, W, Pits).
+enumerate([I|Is], Cs, P, Pits0, W0, W, Pits) :-
+    (   Pits1 = [I|Pits0], W1 is W0 * P
+    ;   Pits1 = Pits0, W1 is W0 * (1 - P)
+    ),
+    forall(member(I-CIs, Cs), ( member(J, CIs), memberchk(J, Pits1) -> true )),
+    enumerate(Is, Cs, P, Pits1, W1, W, Pits).
+
+square_probability(Configs, Z, S-I, Probs0, [S-P|Probs0]) :-
+    foldl([W-Pits, A0, A]>>( memberchk(I, Pits) -> A is A0 + W ; A = A0 ), Configs, 0.0, ZI),
+    (   Z > 0 -> P is ZI / Z ; P = 0.0 ).
+
+%!  frontier_risks(+Knowledge, -Risks, -Options) is det.
+%
+%   Knowledge is k(N, PPit, Visited, Breezy, KnownFree, KnownPits,
+%   WumpusCandidates, WumpusAlive) (WumpusAlive true or false); Risks a
+%   list risk(Square, PPit, PWumpus) for every unvisited square next to a
+%   visited one that is not known to hold a pit, least risky first (by
+%   pit, then Wumpus probability). Options is unused, [] (kept for the
+%   caller's future use).
+frontier_risks(k(N, PPit, Visited, Breezy, KnownFree, KnownPits, WCands, Alive), Risks, []) :-
+    sort(Visited, V),
+    sort(KnownPits, KP),
+    pit_probabilities(N, PPit, Breezy, KnownFree, PitProbs),
+    sort(KnownFree, Free),
+    findall(L, ( member(S, V), neighbour(N, S, L), \+ ord_memberchk(L, V), \+ ord_memberchk(L, KP) ), F0),
+    sort(F0, Frontier),
+    (   Alive == true
+    ->  sort(WCands, WC),
+        findall(C-Wt, ( member(C, WC), pit_prob(C, PPit, Free, KP, PitProbs, PC), Wt is 1 - PC ), CW),
+        foldl([_-X, A0, A]>>(A is A0 + X), CW, 0.0, WZ)
+    ;   CW = [], WZ = 0.0
+    ),
+    findall(r(PP, PW, L),
+            ( member(L, Frontier),
+              pit_prob(L, PPit, Free, KP, PitProbs, PP),
+              (   WZ > 0, memberchk(L-WL, CW) -> PW is WL / WZ ; PW = 0.0 )
+            ),
+            Rs0),
+    msort(Rs0, Rs),
+    findall(risk(L, PP, PW), member(r(PP, PW, L), Rs), Risks).
+
+pit_prob(L, _, Free, _, _, 0.0) :- ord_memberchk(L, Free), !.
+pit_prob(L, _, _, KP, _, 1.0) :- ord_memberchk(L, KP), !.
+pit_prob(L, _, _, _, Probs, P) :- memberchk(L-P, Probs), !.
+pit_prob(_, P, _, _, _, P).
+
+%!  risk_choice(+Knowledge, +HasArrow, -Choice, -Pd) is semidet.
+%
+%   The frontier square worth stepping onto, if any: Choice is
+%   step(Square, Shoot), Shoot `true` when the arrow should first be shot
+%   through Square (the Wumpus may be there, the arrow is still there and
+%   its 10 points are worth less than the risk it removes), Pd the
+%   probability of dying by the step (after the shot, if any). Fails when
+%   no step pays (risk_value/1) or there is no frontier.
+risk_choice(K, HasArrow, step(L, Shoot), Pd) :-
+    frontier_risks(K, Risks, _),
+    risk_value(V),
+    findall(Pd0-c(L0, Shoot0),
+            ( member(risk(L0, PP, PW), Risks),
+              (   HasArrow == true, PW * (1000 + V) > 10
+              ->  Shoot0 = true, Pd0 is PP
+              ;   Shoot0 = false, Pd0 is min(1.0, PP + PW)
+              )
+            ),
+            Cands0),
+    keysort(Cands0, [Pd-c(L, Shoot)|_]),
+    (1 - Pd) * V > Pd * 1000.
