@@ -332,7 +332,13 @@ risk_step_plan(Loc, Dir, HasArrow, Alive, V, B, F, K, W, Safe, Plan) :-
     ground(t(Loc, Dir, HasArrow, Alive, V, B, F, K, W, Safe)),
     gridSize(N),
     pit_prior(P),
-    risk_choice(k(N, P, V, B, F, K, W, Alive), HasArrow, step(X, Shoot), _),
+    risk_choice(k(N, P, V, B, F, K, W, Alive), HasArrow, step(X, Shoot), Pd),
+    (   getenv('WUMPUS_RISK_DEBUG', _)
+    ->  frontier_risks(k(N, P, V, B, F, K, W, Alive), Rs, _),
+        format(user_error, "risk: at ~w choose ~w shoot=~w pd=~3f~n  breezy=~w~n  pits=~w~n  wumpus=~w~n  risks=~w~n",
+               [Loc, X, Shoot, Pd, B, K, W, Rs])
+    ;   true
+    ),
     findall(A-D, ( member(A, Safe), direction(D), ahead(A, D, X) ), Sides),
     pairs_keys(Sides, Starts),
     plan_path(Loc, Dir, Starts, Safe, Path),

@@ -1,6 +1,6 @@
 :- module(wumpus_risk,
           [ frontier_risks/3,
-            pit_probabilities/5,
+            pit_probabilities/6,
             risk_choice/4,
             risk_value/1
           ]).
@@ -48,15 +48,18 @@ Squares are loc(X, Y) on an N×N grid, as in wumpus.pl.
 %   step is often followed by another), not fitted to any set of worlds.
 risk_value(450).
 
-%!  pit_probabilities(+N, +PPit, +Breezy, +KnownFree, -Probs) is det.
+%!  pit_probabilities(+N, +PPit, +Breezy, +KnownFree, +KnownPits, -Probs) is det.
 %
 %   Probs is a list Square-P for every square mentioned by a breeze
 %   constraint whose pit status is unknown: Breezy are the visited squares
 %   that felt a breeze, KnownFree the squares known to be pit-free
-%   (visited ones included), N the grid size, PPit the prior.
-pit_probabilities(N, PPit, Breezy, KnownFree, Probs) :-
+%   (visited ones included), KnownPits those known to hold one (a breeze
+%   next to one of them says nothing more), N the grid size, PPit the prior.
+pit_probabilities(N, PPit, Breezy, KnownFree, KnownPits, Probs) :-
     sort(KnownFree, Free),
-    foldl(breeze_constraint(N, Free), Breezy, [], Cs0),
+    sort(KnownPits, Pits),
+    exclude([B]>>( neighbour(N, B, L), ord_memberchk(L, Pits) ), Breezy, Open),
+    foldl(breeze_constraint(N, Free), Open, [], Cs0),
     sort(Cs0, Cs),
     components(Cs, Groups),
     foldl(group_probabilities(PPit), Groups, [], Probs0),
@@ -131,7 +134,7 @@ square_probability(Configs, Z, S-I, Probs0, [S-P|Probs0]) :-
 frontier_risks(k(N, PPit, Visited, Breezy, KnownFree, KnownPits, WCands, Alive), Risks, []) :-
     sort(Visited, V),
     sort(KnownPits, KP),
-    pit_probabilities(N, PPit, Breezy, KnownFree, PitProbs),
+    pit_probabilities(N, PPit, Breezy, KnownFree, KP, PitProbs),
     sort(KnownFree, Free),
     findall(L, ( member(S, V), neighbour(N, S, L), \+ ord_memberchk(L, V), \+ ord_memberchk(L, KP) ), F0),
     sort(F0, Frontier),
