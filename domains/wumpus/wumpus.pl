@@ -210,6 +210,7 @@ rejects(smell, _, locWumpus, L,
 proc(safe(L), and(isPit(L) = false, or(aliveWumpus = false, neg(locWumpus = L)))).
 proc(safe_forward, some(l, location, and(ahead(locAgent, dirAgent, l), safe(l)))).
 proc(safe_squares(S), findall_known(l, and(location(l), safe(l)), S)).
+proc(wumpus_square_open, some(l, location, and(locWumpus = l, isPit(l) = false))).
 proc(wumpus_in_dir(D), and(aliveWumpus = true, inDir(locAgent, locWumpus, D))).
 
 % The first action of a plan to the nearest safe unvisited square, to a
@@ -274,14 +275,16 @@ proc(risk_step, pi(p, [?(risk_plan(p)), p])).
 
 % The exploring interrupts: they stop (stop_interrupts) when none can
 % move, then the agent goes home along one planned path and climbs out.
-explore_interrupts(
+% Worth is the condition on which a located Wumpus is worth shooting
+% (and hunting).
+explore_interrupts(Worth,
     [ interrupt(d, and(inDungeon = true,
-                       and(hasGold = false, and(hasArrow = true, wumpus_in_dir(d)))),
+                       and(hasGold = false, and(hasArrow = true, and(Worth, wumpus_in_dir(d))))),
                 [face(d), shootFwd]),
       interrupt(and(inDungeon = true, isGold(locAgent) = true), pickGold),
       interrupt(and(inDungeon = true, visited(locAgent) = false), sense_here),
       interrupt(and(inDungeon = true, hasGold = false), explore),
-      interrupt(and(inDungeon = true, and(hasGold = false, hasArrow = true)), hunt),
+      interrupt(and(inDungeon = true, and(hasGold = false, and(hasArrow = true, Worth))), hunt),
       % (the test in the body: a condition must be decidable negated too)
       interrupt(and(inDungeon = true, and(hasGold = false, hasArrow = true)), gamble_shot),
       interrupt(and(inDungeon = true, and(hasGold = false, hasArrow = true)), gamble_walk)
@@ -289,11 +292,14 @@ explore_interrupts(
 
 % Controller 1, safe: only ever onto squares known safe.
 proc(mainControl(1), [enter, prioritized_interrupts(L), go_home, climb]) :-
-    explore_interrupts(L).
+    explore_interrupts(true, L).
 % Controller 2, risk-aware: when nothing safe is left, a risky step when
-% its expected value beats going home (wumpus_risk.pl).
+% its expected value beats going home (wumpus_risk.pl). It shoots a
+% located Wumpus only when that opens a square (known pit-free) to
+% explore; otherwise the arrow is kept for the risky steps, where the
+% risk library shoots when the risk it removes is worth the 10 points.
 proc(mainControl(2), [enter, prioritized_interrupts(L), go_home, climb]) :-
-    explore_interrupts(L0),
+    explore_interrupts(wumpus_square_open, L0),
     append(L0, [interrupt(and(inDungeon = true, hasGold = false), risk_step)], L).
 
 proc(main, mainControl(N)) :- controller(N), !.
@@ -332,13 +338,23 @@ risk_step_plan(Loc, Dir, HasArrow, Alive, V, B, F, K, W, Safe, Plan) :-
     ground(t(Loc, Dir, HasArrow, Alive, V, B, F, K, W, Safe)),
     gridSize(N),
     pit_prior(P),
-    risk_choice(k(N, P, V, B, F, K, W, Alive), HasArrow, step(X, Shoot), Pd),
+    risk_choices(k(N, P, V, B, F, K, W, Alive), HasArrow, Choices, Pd),
+    findall(Len-Plan0,
+            ( member(step(X, Shoot), Choices),
+              step_plan(Loc, Dir, Safe, X, Shoot, Plan0),
+              length(Plan0, Len) ),
+            Plans),
+    keysort(Plans, [_-Plan|_]),     % of the least risky, the nearest
     (   getenv('WUMPUS_RISK_DEBUG', _)
     ->  frontier_risks(k(N, P, V, B, F, K, W, Alive), Rs, _),
-        format(user_error, "risk: at ~w choose ~w shoot=~w pd=~3f~n  breezy=~w~n  pits=~w~n  wumpus=~w~n  risks=~w~n",
-               [Loc, X, Shoot, Pd, B, K, W, Rs])
+        format(user_error, "risk: at ~w plan ~w pd=~3f~n  breezy=~w~n  pits=~w~n  wumpus=~w~n  risks=~w~n",
+               [Loc, Plan, Pd, B, K, W, Rs])
     ;   true
-    ),
+    ).
+
+% step_plan(+Loc, +Dir, +Safe, +X, +Shoot, -Plan): walk to a safe square
+% next to X, face X, shoot through it or step onto it.
+step_plan(Loc, Dir, Safe, X, Shoot, Plan) :-
     findall(A-D, ( member(A, Safe), direction(D), ahead(A, D, X) ), Sides),
     pairs_keys(Sides, Starts),
     plan_path(Loc, Dir, Starts, Safe, Path),

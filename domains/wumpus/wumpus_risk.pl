@@ -2,6 +2,7 @@
           [ frontier_risks/3,
             pit_probabilities/6,
             risk_choice/4,
+            risk_choices/4,
             risk_value/1
           ]).
 /** <module> How dangerous the squares next to the explored region are
@@ -166,7 +167,14 @@ pit_prob(_, P, _, _, _, P).
 %   its 10 points are worth less than the risk it removes), Pd the
 %   probability of dying by the step (after the shot, if any). Fails when
 %   no step pays (risk_value/1) or there is no frontier.
-risk_choice(K, HasArrow, step(L, Shoot), Pd) :-
+risk_choice(K, HasArrow, Choice, Pd) :-
+    risk_choices(K, HasArrow, [Choice|_], Pd).
+
+%!  risk_choices(+Knowledge, +HasArrow, -Choices, -Pd) is semidet.
+%
+%   Like risk_choice/4, Choices all the steps as little risky as the best
+%   one (Pd within 1e-9), for the caller to break the tie (the nearest).
+risk_choices(K, HasArrow, Choices, Pd) :-
     frontier_risks(K, Risks, _),
     risk_value(V),
     findall(Pd0-c(L0, Shoot0),
@@ -177,5 +185,6 @@ risk_choice(K, HasArrow, step(L, Shoot), Pd) :-
               )
             ),
             Cands0),
-    keysort(Cands0, [Pd-c(L, Shoot)|_]),
-    (1 - Pd) * V > Pd * 1000.
+    keysort(Cands0, [Pd-C0|Cands]),
+    (1 - Pd) * V > Pd * 1000,
+    findall(step(L, Shoot), ( member(P1-c(L, Shoot), [Pd-C0|Cands]), P1 - Pd < 1.0e-9 ), Choices).
