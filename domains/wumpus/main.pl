@@ -61,11 +61,3 @@ wumpus_device_executable('indigolog-wumpus').
 
 how_to_execute(A, wumpus, D) :-
     wumpus_device_action(A, D).
-
-% The controller: $INDIGOLOG_WUMPUS_CONTROLLER (1 safe, 2 risk-aware),
-% else wumpus.pl's default.
-:- (   getenv('INDIGOLOG_WUMPUS_CONTROLLER', C),
-       atom_number(C, N)
-   ->  retractall(controller(_)), assertz(controller(N))
-   ;   true
-   ).

@@ -16,7 +16,8 @@
     square but the entrance), isPit(L), isGold(L) (true/false),
     visited(L) (sensed there already).
 
-    Controller 1 (the default), prioritized interrupts, highest first:
+    Controller 1 (safe; controller 2, the default, is risk-aware, see
+    mainControl(2) and README.md), prioritized interrupts, highest first:
       1. the Wumpus is known to lie in one direction, alive, and the arrow
          is there: face it and shoot;
       2. gold is known here: pick it up;
@@ -29,7 +30,8 @@
          face it, shoot and smell (no scream: the Wumpus is not in that
          line; a scream: it is dead; either way the square is safe);
       7. the same from a safe square to walk to;
-      8. walk back to loc(1,1) and climb out.
+    when none of them can move, the interrupts stop and the agent walks
+    back to loc(1,1) along one path planned once, and climbs out.
     It only ever steps onto squares it knows to be safe (no pit, no live
     Wumpus): moveFwd is possible only then. Paths are planned by
     breadth-first search (wumpus_path.pl) over the squares known safe,
@@ -302,8 +304,16 @@ proc(mainControl(2), [enter, prioritized_interrupts(L), go_home, climb]) :-
     explore_interrupts(wumpus_square_open, L0),
     append(L0, [interrupt(and(inDungeon = true, hasGold = false), risk_step)], L).
 
-proc(main, mainControl(N)) :- controller(N), !.
-proc(main, mainControl(1)).
+% The controller: controller(N) (a main file's fact, or the daemon's
+% --controller N, which asserts it with N an atom), 1 or safe, 2 or risk;
+% the risk-aware one by default.
+proc(main, mainControl(N)) :- controller(C), controller_number(C, N), !.
+proc(main, mainControl(2)).
+
+controller_number(C, N) :- integer(C), !, N = C.
+controller_number(safe, 1) :- !.
+controller_number(risk, 2) :- !.
+controller_number(C, N) :- atom(C), atom_number(C, N), integer(N).
 
 %!  wumpus_device_action(+A, -DeviceAction) is semidet.
 %

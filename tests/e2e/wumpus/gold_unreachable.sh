@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
-# The Wumpus agent against the real device on a fixed world where nothing
+# The safe Wumpus agent (controller 1) against the real device on a fixed world where nothing
 # beyond the entrance's neighbours can be known safe: it climbs out
 # without the gold and without dying.
 source "$(dirname "$0")/../lib/common.sh"
 
 trace="$E2E_TMP/trace.jsonl"
 result="$E2E_TMP/result"
-timeout 120 "$INDIGOLOGD" domains/wumpus/main.pl --projector know --trace "$trace" \
+timeout 120 "$INDIGOLOGD" domains/wumpus/main.pl --controller 1 --projector know --trace "$trace" \
   --device "wumpus=$BUILD_DIR/indigolog-wumpus world=tests/e2e/wumpus/worlds/walled.txt quiet=1 result=$result" \
   2>"$E2E_TMP/log" || fail "exit $? (log: $(tail -20 "$E2E_TMP/log"))"
 

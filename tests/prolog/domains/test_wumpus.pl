@@ -8,6 +8,10 @@
 :- use_module(wumpus_sim).
 :- ensure_loaded('../../../domains/wumpus/wumpus').
 
+% The safe controller (the default is the risk-aware one,
+% test_wumpus_risk_agent.pl).
+:- retractall(controller(_)), assertz(controller(1)).
+
 count(X, L, N) :- aggregate_all(count, member(X, L), N).
 
 % random_world(+Seed, +Size, -World): pits with probability 0.15, the
