@@ -13,8 +13,8 @@
 #
 # usage: scripts/wumpus-batch.sh [-k K] [-s SIZE] [-p PPITS] [-g GOLDS] [-f FIRST_SEED] [-t SECONDS]
 #                                [-b BUILD_DIR] [-c CONTROLLER] [--csv FILE]
-# defaults: 100 worlds, 8x8, 10% pits, 1 gold, seeds 1..K, 60 s per game, build/, the default controller.
-# -c N selects the agent's controller (controller(N) in domains/wumpus/wumpus.pl).
+# defaults: 100 worlds, 8x8, 10% pits, 1 gold, seeds 1..K, 60 s per game, build/, controller 2 (risk-aware).
+# -c N selects the agent's controller (mainControl(N) in domains/wumpus/wumpus.pl: 1 safe, 2 risk-aware).
 # --csv FILE (or -o FILE) writes one line per world: seed,gold,alive,climbed,actions,score,
 # think_ms (the sum of the gaps between actions), step_ms_max, timeout.
 set -euo pipefail
@@ -49,6 +49,7 @@ cd "$source_dir"
 cat >"$tmp/main.pl" <<PL
 :- consult('$source_dir/domains/wumpus/wumpus').
 wumpus_config(batch, $size, $ppits, $golds, random).
+default_controller(2).
 how_to_execute(A, wumpus, D) :- wumpus_device_action(A, D).
 PL
 if [ -n "$controller" ]; then

@@ -31,6 +31,9 @@
 
 wumpus_config(indigolog(default), 8, 10, 1, random).
 
+% The risk-aware controller unless --controller says otherwise.
+default_controller(2).
+
 load_device(wumpus, Command, [Host, Port]) :-
     wumpus_device_executable(Exe),
     wumpus_config(_, Size, PPits, NoGolds, Scenario),

@@ -16,8 +16,8 @@
     square but the entrance), isPit(L), isGold(L) (true/false),
     visited(L) (sensed there already).
 
-    Controller 1 (safe; controller 2, the default, is risk-aware, see
-    mainControl(2) and README.md), prioritized interrupts, highest first:
+    Controller 1 (safe; controller 2, main.pl's default, is risk-aware,
+    see mainControl(2) and README.md), prioritized interrupts, highest first:
       1. the Wumpus is known to lie in one direction, alive, and the arrow
          is there: face it and shoot;
       2. gold is known here: pick it up;
@@ -304,11 +304,15 @@ proc(mainControl(2), [enter, prioritized_interrupts(L), go_home, climb]) :-
     explore_interrupts(wumpus_square_open, L0),
     append(L0, [interrupt(and(inDungeon = true, hasGold = false), risk_step)], L).
 
-% The controller: controller(N) (a main file's fact, or the daemon's
-% --controller N, which asserts it with N an atom), 1 or safe, 2 or risk;
-% the risk-aware one by default.
+% The controller: controller(N) (the daemon's --controller N, which
+% asserts it with N an atom, or a main file's fact), 1 or safe, 2 or
+% risk; else the main file's default_controller/1 (2 in main.pl and the
+% batch script); else the safe one (what other main files loading this
+% domain, such as tests/legacy/gen2002's, were written for).
+:- dynamic default_controller/1.
 proc(main, mainControl(N)) :- controller(C), controller_number(C, N), !.
-proc(main, mainControl(2)).
+proc(main, mainControl(N)) :- default_controller(C), controller_number(C, N), !.
+proc(main, mainControl(1)).
 
 controller_number(C, N) :- integer(C), !, N = C.
 controller_number(safe, 1) :- !.

@@ -8,7 +8,7 @@
 :- use_module(wumpus_sim).
 :- ensure_loaded('../../../domains/wumpus/wumpus').
 
-% The safe controller (the default is the risk-aware one,
+% The safe controller (main.pl's default is the risk-aware one,
 % test_wumpus_risk_agent.pl).
 :- retractall(controller(_)), assertz(controller(1)).
 
