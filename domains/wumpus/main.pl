@@ -31,6 +31,9 @@
 
 wumpus_config(indigolog(default), 8, 10, 1, random).
 
+% The risk-aware controller unless --controller says otherwise.
+default_controller(2).
+
 load_device(wumpus, Command, [Host, Port]) :-
     wumpus_device_executable(Exe),
     wumpus_config(_, Size, PPits, NoGolds, Scenario),
@@ -59,6 +62,5 @@ wumpus_device_executable(Exe) :-
     absolute_file_name(Exe0, Exe).
 wumpus_device_executable('indigolog-wumpus').
 
-how_to_execute(A, wumpus, A) :-
-    prim_action(A),
-    \+ exog_action(A).
+how_to_execute(A, wumpus, D) :-
+    wumpus_device_action(A, D).
