@@ -17,10 +17,13 @@ namespace {
 bool parse_address(const std::string& text, unsigned long* address, unsigned* port) {
     const auto colon = text.find(':');
     if (colon != 8) return false;
+    // strtoul's end pointer points into the text it read: keep each part alive.
+    const std::string address_text = text.substr(0, 8);
+    const std::string port_text = text.substr(9);
     char* end = nullptr;
-    *address = std::strtoul(text.substr(0, 8).c_str(), &end, 16);
+    *address = std::strtoul(address_text.c_str(), &end, 16);
     if (*end) return false;
-    *port = static_cast<unsigned>(std::strtoul(text.substr(9).c_str(), &end, 16));
+    *port = static_cast<unsigned>(std::strtoul(port_text.c_str(), &end, 16));
     return !*end;
 }
 
