@@ -22,4 +22,9 @@ if [ ! -f build-asan/CMakeCache.txt ]; then
 fi
 cmake --build build-asan -j"$jobs"
 cd build-asan
-ctest --output-on-failure -j"$jobs" -E '^(prolog\.|e2e\.em/fuzz_framing$)' "$@"
+# Also left out: the RSS soak (ASan's quarantine holds freed memory, so RSS
+# says nothing there) and the test that lowers the process's descriptor
+# limit (ASan's own runtime needs descriptors under it). Both run in the
+# normal suite.
+ctest --output-on-failure -j"$jobs" \
+  -E '^(prolog\.|e2e\.em/fuzz_framing$|e2e\.soak/|em\.DevicePort\.AcceptBacksOffOutOfDescriptors$)' "$@"

@@ -42,10 +42,10 @@ run_and_stop() {  # SIGNAL ACTION_TIMEOUT TAG
   local elapsed_ms=$(( ($(date +%s%N) - start) / 1000000 ))
   wait "$daemon" && status=0 || status=$?
   echo "$tag: exit $status after ${elapsed_ms} ms"
-  # The device is gone too (within a moment for the kernel to deliver).
-  for _ in $(seq 40); do alive "$device" || break; sleep 0.05; done
+  # The device is gone too (within 5 s: the keeper signals its group, then kills it).
+  for _ in $(seq 100); do alive "$device" || break; sleep 0.05; done
   if alive "$device"; then kill -9 "$device"; fail "$tag: device $device left running after SIG$sig"; fi
-  for _ in $(seq 40); do pgrep -g "$group" >/dev/null || break; sleep 0.05; done
+  for _ in $(seq 100); do pgrep -g "$group" >/dev/null || break; sleep 0.05; done
   if pgrep -g "$group" >/dev/null; then
     local left=$(pgrep -g "$group" | paste -sd' ')
     kill -9 -- "-$group"; fail "$tag: processes of the device's group left after SIG$sig: $left"
