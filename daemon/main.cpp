@@ -22,7 +22,7 @@
 #include "cycle/exog_port_handler.hpp"
 #include "cycle/exog_queue.hpp"
 #include "cycle/sensing_script.hpp"
-#include "em/exog_server.hpp"
+#include "exog/exog_server.hpp"
 #include "em/environment_manager.hpp"
 #include "em/internal_device.hpp"
 #include "log/log.hpp"
@@ -55,7 +55,7 @@ struct Options {
     bool trace_append = false;  // --trace-append: add to the file instead of emptying it
     std::string log_level = "info";
     int exog_port = -1;  // off unless given
-    em::ExogServerConfig exog_limits;
+    exog::ExogServerConfig exog_limits;
     double exog_idle_timeout = 300;  // seconds; 0: never
     cycle::AppCheckOptions checks;  // --check, --list-controllers (issue 12)
 };
@@ -189,7 +189,7 @@ void start_devices(em::EnvironmentManager& environment, const std::vector<std::s
         if (eq == 0 || eq == std::string::npos || eq + 1 == entry.size())
             throw std::runtime_error("--device expects NAME=COMMAND, not `" + entry + "`");
         specs.push_back({entry.substr(0, eq), entry.substr(eq + 1), em::DeviceSpec::AddressArgs::legacy,
-                         em::Framing::legacy_term});
+                         wire::Framing::legacy_term});
     }
     const std::filesystem::path own_dir = std::filesystem::read_symlink("/proc/self/exe").parent_path();
     prolog::Frame frame;
@@ -211,12 +211,12 @@ void start_devices(em::EnvironmentManager& environment, const std::vector<std::s
         const std::string name = text(1), generation = text(2), command = text(3);
         const auto ours = own_dir / ("indigolog-" + name);
         if (generation == "legacy")
-            app_specs.push_back({{name, command, em::DeviceSpec::AddressArgs::none, em::Framing::legacy_term}, false});
+            app_specs.push_back({{name, command, em::DeviceSpec::AddressArgs::none, wire::Framing::legacy_term}, false});
         else if (std::filesystem::exists(ours))
             app_specs.push_back(
-                {{name, ours.string(), em::DeviceSpec::AddressArgs::modern, em::Framing::modern_term}, false});
+                {{name, ours.string(), em::DeviceSpec::AddressArgs::modern, wire::Framing::modern_term}, false});
         else
-            app_specs.push_back({{name, "", em::DeviceSpec::AddressArgs::modern, em::Framing::modern_term}, true});
+            app_specs.push_back({{name, "", em::DeviceSpec::AddressArgs::modern, wire::Framing::modern_term}, true});
     }
     for (const auto& app_spec : app_specs) {
         const em::DeviceSpec& spec = app_spec.first;
@@ -441,7 +441,7 @@ foreign_t pl_daemon_halt(term_t status_term) {
 // The trace's `start` record: version, files, controller (or program),
 // projector, pid and the ports (docs/trace.md).
 void write_start_record(trace::TraceWriter& trace, const Options& options, const em::EnvironmentManager& environment,
-                        const em::ExogServer* exog_server) {
+                        const exog::ExogServer* exog_server) {
     if (!trace.enabled()) return;
     std::string projector = options.projector;
     try {
@@ -541,14 +541,14 @@ int run(const Options& options, const char* argv0) {
     // The port's handler reads lines with Prolog on the port's own thread; both
     // go before the cycle's run returns, so that Prolog is never used after it.
     std::unique_ptr<cycle::ExogPortHandler> exog_handler;
-    std::unique_ptr<em::ExogServer> exog_server;
+    std::unique_ptr<exog::ExogServer> exog_server;
     if (options.exog_port >= 0) {
-        em::ExogServerConfig config = options.exog_limits;
+        exog::ExogServerConfig config = options.exog_limits;
         config.line_burst = config.lines_per_second;
         config.port = static_cast<unsigned short>(options.exog_port);
         config.idle_timeout = std::chrono::milliseconds(static_cast<long>(options.exog_idle_timeout * 1000));
         exog_handler = std::make_unique<cycle::ExogPortHandler>(queue, cycle, prolog::Runtime::prolog_dir());
-        exog_server = std::make_unique<em::ExogServer>(config, *exog_handler);
+        exog_server = std::make_unique<exog::ExogServer>(config, *exog_handler);
         try {
             exog_server->start();
         } catch (const std::exception& error) {

@@ -1,6 +1,6 @@
 #include "cycle/exog_port_handler.hpp"
 
-#include "em/exog_line_text.hpp"
+#include "exog/exog_line_text.hpp"
 #include "log/log.hpp"
 #include "prolog/frame.hpp"
 #include "prolog/predicate.hpp"
@@ -83,7 +83,7 @@ std::string ExogPortHandler::handle_line(std::string_view line,
         return "ok " + decision.text;
     }
     if (decision.kind == "system") return system_request(decision.text, received);
-    log::warn(kLog) << "refused " << em::line_excerpt(line) << ": " << decision.text;
+    log::warn(kLog) << "refused " << exog::line_excerpt(line) << ": " << decision.text;
     return "error " + decision.text;
 }
 

@@ -6,7 +6,7 @@
 // whatever the program); pause/resume/status are asked of the cycle directly.
 // Once the run has ended every line is answered `error the run has ended`.
 #include "cycle/cycle_control.hpp"
-#include "em/exog_line_handler.hpp"
+#include "exog/exog_line_handler.hpp"
 #include "em/exog_sink.hpp"
 
 #include <memory>
@@ -15,7 +15,7 @@
 
 namespace indigologd::cycle {
 
-class ExogPortHandler : public em::ExogLineHandler {
+class ExogPortHandler : public exog::ExogLineHandler {
 public:
     struct Limits {
         std::size_t max_term_chars = 64 * 1024;  // exog_port.pl max_length

@@ -8,7 +8,7 @@ namespace indigologd::em {
 
 namespace asio = boost::asio;
 
-DeviceConnection::DeviceConnection(asio::ip::tcp::socket socket, FrameLimits limits, Handlers handlers)
+DeviceConnection::DeviceConnection(asio::ip::tcp::socket socket, wire::FrameLimits limits, Handlers handlers)
     : socket_(std::move(socket)), decoder_(limits), handlers_(std::move(handlers)) {
     boost::system::error_code ec;
     const auto peer = socket_.remote_endpoint(ec);
@@ -26,10 +26,10 @@ void DeviceConnection::set_label(const std::string& label) { label_ = label; }
 
 std::string DeviceConnection::label() const { return label_; }
 
-void DeviceConnection::prefer_framing(Framing framing) { preferred_ = framing; }
+void DeviceConnection::prefer_framing(wire::Framing framing) { preferred_ = framing; }
 
-Framing DeviceConnection::write_framing() {
-    if (written_ == Framing::unknown) written_ = decoder_.framing() != Framing::unknown ? decoder_.framing() : preferred_;
+wire::Framing DeviceConnection::write_framing() {
+    if (written_ == wire::Framing::unknown) written_ = decoder_.framing() != wire::Framing::unknown ? decoder_.framing() : preferred_;
     return written_;
 }
 
@@ -48,7 +48,7 @@ void DeviceConnection::handle_bytes(std::size_t n) {
     decoder_.feed(std::string_view(read_buffer_.data(), n));
     while (auto event = decoder_.next()) {
         if (closing_) return;
-        if (event->kind == FrameEvent::Kind::bad_frame) {
+        if (event->kind == wire::FrameEvent::Kind::bad_frame) {
             ++bad_frames_;
             log::warn("em") << "device " << label_ << ": bad frame dropped (" << event->error
                             << "): " << event->frame.substr(0, 200);
@@ -66,11 +66,11 @@ void DeviceConnection::handle_bytes(std::size_t n) {
     read_more();
 }
 
-void DeviceConnection::send(const Message& message) {
+void DeviceConnection::send(const wire::Message& message) {
     auto self = shared_from_this();
     asio::post(socket_.get_executor(), [self, message] {
         if (self->closed_) return;
-        std::string frame = encode_message(self->write_framing(), message);
+        std::string frame = wire::encode_message(self->write_framing(), message);
         if (frame.empty()) return;
         self->write_queue_.push_back(std::move(frame));
         if (self->write_queue_.size() == 1) self->write_next();

@@ -14,8 +14,8 @@
 #include <memory>
 #include <string>
 
-#include "em/frame_decoder.hpp"
-#include "em/framing.hpp"
+#include "wire/frame_decoder.hpp"
+#include "wire/framing.hpp"
 
 namespace indigologd::em {
 
@@ -23,17 +23,17 @@ class DeviceConnection : public std::enable_shared_from_this<DeviceConnection> {
 public:
     using Pointer = std::shared_ptr<DeviceConnection>;
     struct Handlers {
-        std::function<void(const Pointer&, const Message&)> on_message;
+        std::function<void(const Pointer&, const wire::Message&)> on_message;
         // Once per connection: end of file, a socket error, a fatal framing
         // error or close(); `reason` says which.
         std::function<void(const Pointer&, const std::string& reason)> on_closed;
     };
 
-    DeviceConnection(boost::asio::ip::tcp::socket socket, FrameLimits limits, Handlers handlers);
+    DeviceConnection(boost::asio::ip::tcp::socket socket, wire::FrameLimits limits, Handlers handlers);
 
     void start();
     // Queues `message` in the connection's framing (see prefer_framing).
-    void send(const Message& message);
+    void send(const wire::Message& message);
     void close(const std::string& reason);
 
     // io thread only (the owner's handlers), before or after start():
@@ -41,7 +41,7 @@ public:
     // device's own bytes have shown its framing. Once something is written,
     // the framing of this direction never changes: a device that has read
     // one framing keeps reading it.
-    void prefer_framing(Framing framing);
+    void prefer_framing(wire::Framing framing);
     // For log lines: the device name once bound, else the peer address.
     void set_label(const std::string& label);
     std::string label() const;
@@ -49,7 +49,7 @@ public:
     const std::string& peer() const { return peer_; }
     // The framing the peer writes, from its first significant byte; unknown
     // while it has sent nothing (io thread only).
-    Framing read_framing() const { return decoder_.framing(); }
+    wire::Framing read_framing() const { return decoder_.framing(); }
     // Frames received and handed on so far (io thread only).
     long frames_seen() const { return frames_seen_; }
     long bad_frames() const { return bad_frames_; }
@@ -59,15 +59,15 @@ private:
     void handle_bytes(std::size_t n);
     void write_next();
     void closed(const std::string& reason);
-    Framing write_framing();
+    wire::Framing write_framing();
 
     boost::asio::ip::tcp::socket socket_;
-    FrameDecoder decoder_;
+    wire::FrameDecoder decoder_;
     Handlers handlers_;
     std::array<char, 16 * 1024> read_buffer_{};
     std::deque<std::string> write_queue_;
-    Framing preferred_ = Framing::legacy_term;
-    Framing written_ = Framing::unknown;  // fixed by the first frame sent
+    wire::Framing preferred_ = wire::Framing::legacy_term;
+    wire::Framing written_ = wire::Framing::unknown;  // fixed by the first frame sent
     std::string label_;
     std::string peer_;
     long frames_seen_ = 0;

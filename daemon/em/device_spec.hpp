@@ -2,7 +2,7 @@
 // What the EM needs to know to start a device manager and talk to it.
 #include <string>
 
-#include "em/framing.hpp"
+#include "wire/framing.hpp"
 
 namespace indigologd::em {
 
@@ -22,7 +22,7 @@ struct DeviceSpec {
     std::string command;
     AddressArgs address_args = AddressArgs::legacy;
     // What the EM writes until the device's own first bytes tell otherwise.
-    Framing framing = Framing::legacy_term;
+    wire::Framing framing = wire::Framing::legacy_term;
     // The secret a JSON device must show in its hello to be taken for this
     // one. Empty: the EM makes a fresh random one at each start and hands it
     // to the process it spawns (environment variable INDIGOLOGD_DEVICE_TOKEN).

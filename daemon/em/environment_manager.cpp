@@ -11,7 +11,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include "em/accept_backoff.hpp"
+#include "wire/accept_backoff.hpp"
 #include "em/device_connection.hpp"
 #include "em/device_process.hpp"
 #include "em/peer_process.hpp"
@@ -55,7 +55,7 @@ struct EnvironmentManager::Io {
     asio::ip::tcp::acceptor acceptor{context};
     asio::steady_timer accept_retry{context};
     asio::steady_timer process_timer{context};
-    AcceptBackoff backoff;
+    wire::AcceptBackoff backoff;
 };
 
 namespace {
@@ -245,7 +245,7 @@ void EnvironmentManager::accept_next() {
                                                    local.address().to_string(), local.port(), group);
         }
         DeviceConnection::Handlers handlers;
-        handlers.on_message = [this](const auto& c, const Message& m) { on_message(c, m); };
+        handlers.on_message = [this](const auto& c, const wire::Message& m) { on_message(c, m); };
         handlers.on_closed = [this](const auto& c, const std::string& r) { on_closed(c, r); };
         on_accepted(std::make_shared<DeviceConnection>(std::move(socket), config_.limits, std::move(handlers)), group,
                     from_group);
@@ -256,7 +256,7 @@ void EnvironmentManager::accept_next() {
 void EnvironmentManager::on_accept_failed(const std::string& error) {
     // Out of descriptors the same connection fails again at once: wait, and
     // say so once in a while rather than once per try.
-    const AcceptBackoff::Retry retry = io_->backoff.failed();
+    const wire::AcceptBackoff::Retry retry = io_->backoff.failed();
     if (retry.log) {
         auto line = log::warn("em");
         line << "device port: accept failed: " << error << "; retrying in " << retry.delay.count() << " ms";
@@ -371,24 +371,24 @@ EnvironmentManager::Device* EnvironmentManager::device_of_locked(const std::shar
     return nullptr;
 }
 
-void EnvironmentManager::on_message(const std::shared_ptr<DeviceConnection>& connection, const Message& message) {
+void EnvironmentManager::on_message(const std::shared_ptr<DeviceConnection>& connection, const wire::Message& message) {
     std::unique_lock<std::mutex> lock(mutex_);
     Device* device = device_of_locked(connection);
     const bool extra = std::find(unbound_.begin(), unbound_.end(), connection) != unbound_.end();
     // A connection refused already: its refusal was logged, its frames are nothing.
     if (!device && !extra) return;
-    if (message.type == MessageType::hello) {
+    if (message.type == wire::MessageType::hello) {
         on_hello(connection, message);
         return;
     }
     if (!device) {
-        refuse_locked(connection, std::string("its first message is ") + message_type_name(message.type) +
+        refuse_locked(connection, std::string("its first message is ") + wire::message_type_name(message.type) +
                                       ", not a hello with a device's secret");
         return;
     }
     if (!device->verified) {
-        if (connection->read_framing() == Framing::json_lines) {
-            refuse_locked(connection, std::string("JSON ") + message_type_name(message.type) +
+        if (connection->read_framing() == wire::Framing::json_lines) {
+            refuse_locked(connection, std::string("JSON ") + wire::message_type_name(message.type) +
                                           " before a hello with the device's secret");
             return;
         }
@@ -398,8 +398,8 @@ void EnvironmentManager::on_message(const std::shared_ptr<DeviceConnection>& con
         }
     }
     switch (message.type) {
-        case MessageType::hello: return;  // handled above
-        case MessageType::sensing: {
+        case wire::MessageType::hello: return;  // handled above
+        case wire::MessageType::sensing: {
             const auto it = pending_.find(message.number);
             if (it == pending_.end() || it->second.done) {
                 log::warn("em") << "device " << device->spec.name << ": sensing for action " << message.number
@@ -415,7 +415,7 @@ void EnvironmentManager::on_message(const std::shared_ptr<DeviceConnection>& con
             }
             return;
         }
-        case MessageType::exog: {
+        case wire::MessageType::exog: {
             const std::string name = device->spec.name;
             lock.unlock();
             if (!sink_) {
@@ -429,16 +429,16 @@ void EnvironmentManager::on_message(const std::shared_ptr<DeviceConnection>& con
             }
             return;
         }
-        case MessageType::terminate:
+        case wire::MessageType::terminate:
             log::info("em") << "device " << device->spec.name << " says it terminates";
             return;
-        case MessageType::execute:
+        case wire::MessageType::execute:
             log::warn("em") << "device " << device->spec.name << " sent an execute order: ignored";
             return;
     }
 }
 
-void EnvironmentManager::on_hello(const std::shared_ptr<DeviceConnection>& connection, const Message& hello) {
+void EnvironmentManager::on_hello(const std::shared_ptr<DeviceConnection>& connection, const wire::Message& hello) {
     // mutex_ held (from on_message).
     Device* bound = device_of_locked(connection);
     if (bound && bound->verified) {
@@ -725,8 +725,8 @@ ActionOutcome EnvironmentManager::execute(const ActionOrder& order) {
         return failed(number, order.device);
     }
     pending_[number].device = device.spec.name;
-    Message message;
-    message.type = MessageType::execute;
+    wire::Message message;
+    message.type = wire::MessageType::execute;
     message.number = number;
     message.sensing_action = order.sensing;
     message.text = order.code;
@@ -790,8 +790,8 @@ void EnvironmentManager::shutdown() {
         if (shut_down_) return;
         shut_down_ = true;
         cancelled_ = true;
-        Message terminate;
-        terminate.type = MessageType::terminate;
+        wire::Message terminate;
+        terminate.type = wire::MessageType::terminate;
         for (auto& [name, device] : devices_) {
             if (device->status == Device::Status::connected) {
                 device->status = Device::Status::terminating;

@@ -37,7 +37,7 @@
 #include "em/action_executor.hpp"
 #include "em/device_spec.hpp"
 #include "em/exog_sink.hpp"
-#include "em/framing.hpp"
+#include "wire/framing.hpp"
 
 namespace indigologd::em {
 
@@ -62,7 +62,7 @@ struct EnvironmentManagerConfig {
     // Connections at most kept waiting for a hello beyond the one bound by
     // start order (a device that connects after an impostor took its slot).
     std::size_t max_extra_connections = 4;
-    FrameLimits limits;
+    wire::FrameLimits limits;
     // Children read our stdin (the simulator asks a person for outcomes).
     bool children_inherit_stdin = false;
     std::string internal_device = "internal";
@@ -135,9 +135,9 @@ private:
     // spawned); `from_group`: whether the connection comes from it (nullopt:
     // cannot tell).
     void on_accepted(std::shared_ptr<DeviceConnection> connection, pid_t group, std::optional<bool> from_group);
-    void on_message(const std::shared_ptr<DeviceConnection>& connection, const Message& message);
+    void on_message(const std::shared_ptr<DeviceConnection>& connection, const wire::Message& message);
     void on_closed(const std::shared_ptr<DeviceConnection>& connection, const std::string& reason);
-    void on_hello(const std::shared_ptr<DeviceConnection>& connection, const Message& hello);
+    void on_hello(const std::shared_ptr<DeviceConnection>& connection, const wire::Message& hello);
     bool set_listening(bool on);  // from a caller thread: runs on the io thread, waits
     bool open_listener_io();
     void close_listener_io();

@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "em/term_text.hpp"
+#include "wire/term_text.hpp"
 
 namespace indigologd::devices {
 
@@ -25,7 +25,7 @@ std::optional<int> Building::floor_argument(const std::string& code, const std::
 }
 
 std::string Building::execute(const std::string& raw) {
-    const std::string code(em::trim(raw));
+    const std::string code(wire::trim(raw));
     std::lock_guard<std::mutex> lock(mutex_);
     if (code == "up" || code == "down") {
         if (door_open_) return "failed";

@@ -13,8 +13,8 @@
 #include <stdexcept>
 #include <thread>
 
-#include "em/frame_decoder.hpp"
-#include "em/term_text.hpp"
+#include "wire/frame_decoder.hpp"
+#include "wire/term_text.hpp"
 
 namespace indigologd::devices {
 
@@ -22,8 +22,8 @@ namespace {
 // Text no reader could take (`Hello World`), or with a variable (`Open`),
 // which the EM refuses, goes as a quoted atom.
 std::string as_term(const std::string& text) {
-    if (em::check_term_syntax(text, 64).empty() && !em::has_variable(text)) return text;
-    return em::quote_atom(text);
+    if (wire::check_term_syntax(text, 64).empty() && !wire::has_variable(text)) return text;
+    return wire::quote_atom(text);
 }
 }  // namespace
 
@@ -38,7 +38,7 @@ DeviceClient::DeviceClient(DeviceOptions options, std::string default_name)
     // With a secret to show, say hello in JSON unless a framing is forced:
     // the EM refuses a JSON device without it, and takes a device speaking a
     // term framing only by the order of connections.
-    if (!token_.empty() && options_.framing == em::Framing::unknown) options_.framing = em::Framing::json_lines;
+    if (!token_.empty() && options_.framing == wire::Framing::unknown) options_.framing = wire::Framing::json_lines;
 }
 
 DeviceClient::~DeviceClient() {
@@ -69,26 +69,26 @@ void DeviceClient::connect() {
     if (fd_ < 0) throw std::runtime_error("cannot connect to the EM at " + options_.host + ":" + port + ": " + last_error);
     const int one = 1;
     ::setsockopt(fd_, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
-    if (options_.framing == em::Framing::json_lines) {
-        em::Message hello;
-        hello.type = em::MessageType::hello;
+    if (options_.framing == wire::Framing::json_lines) {
+        wire::Message hello;
+        hello.type = wire::MessageType::hello;
         hello.device = name_;
         hello.token = token_;
         send(hello);
     }
 }
 
-em::Framing DeviceClient::write_framing() const {
-    if (options_.framing != em::Framing::unknown) return options_.framing;
-    return em_framing_ != em::Framing::unknown ? em_framing_ : em::Framing::legacy_term;
+wire::Framing DeviceClient::write_framing() const {
+    if (options_.framing != wire::Framing::unknown) return options_.framing;
+    return em_framing_ != wire::Framing::unknown ? em_framing_ : wire::Framing::legacy_term;
 }
 
-bool DeviceClient::send(const em::Message& message) {
+bool DeviceClient::send(const wire::Message& message) {
     std::lock_guard<std::mutex> lock(write_mutex_);
     if (fd_ < 0) return false;
-    em::Message m = message;
+    wire::Message m = message;
     if (m.device.empty()) m.device = name_;
-    const std::string frame = em::encode_message(write_framing(), m);
+    const std::string frame = wire::encode_message(write_framing(), m);
     std::size_t sent = 0;
     while (sent < frame.size()) {
         const ssize_t n = ::send(fd_, frame.data() + sent, frame.size() - sent, MSG_NOSIGNAL);
@@ -100,14 +100,14 @@ bool DeviceClient::send(const em::Message& message) {
 }
 
 bool DeviceClient::report_exog(const std::string& code) {
-    em::Message m;
-    m.type = em::MessageType::exog;
+    wire::Message m;
+    m.type = wire::MessageType::exog;
     m.text = as_term(code);
     return send(m);
 }
 
 int DeviceClient::run() {
-    em::FrameDecoder decoder;
+    wire::FrameDecoder decoder;
     char buffer[16 * 1024];
     for (;;) {
         const ssize_t n = ::recv(fd_, buffer, sizeof buffer, 0);
@@ -122,16 +122,16 @@ int DeviceClient::run() {
                 std::lock_guard<std::mutex> lock(write_mutex_);
                 em_framing_ = decoder.framing();
             }
-            if (event->kind == em::FrameEvent::Kind::bad_frame) {
+            if (event->kind == wire::FrameEvent::Kind::bad_frame) {
                 std::cerr << name_ << ": bad frame from the EM (" << event->error << "): " << event->frame << "\n";
                 continue;
             }
-            const em::Message& m = event->message;
-            if (m.type == em::MessageType::terminate) return 0;
-            if (m.type != em::MessageType::execute) continue;
+            const wire::Message& m = event->message;
+            if (m.type == wire::MessageType::terminate) return 0;
+            if (m.type != wire::MessageType::execute) continue;
             ActionRequest request{m.number, m.text, m.sensing_action};
-            em::Message reply;
-            reply.type = em::MessageType::sensing;
+            wire::Message reply;
+            reply.type = wire::MessageType::sensing;
             reply.number = m.number;
             reply.action = m.text;
             reply.text = handler_ ? handler_(request) : "ok";

@@ -20,11 +20,11 @@ unsigned short parse_port(const std::string& text) {
     return static_cast<unsigned short>(value);
 }
 
-em::Framing parse_framing(const std::string& text) {
-    if (text == "json") return em::Framing::json_lines;
-    if (text == "legacy") return em::Framing::legacy_term;
-    if (text == "term") return em::Framing::modern_term;
-    if (text == "auto") return em::Framing::unknown;
+wire::Framing parse_framing(const std::string& text) {
+    if (text == "json") return wire::Framing::json_lines;
+    if (text == "legacy") return wire::Framing::legacy_term;
+    if (text == "term") return wire::Framing::modern_term;
+    if (text == "auto") return wire::Framing::unknown;
     throw std::invalid_argument("framing must be json, legacy, term or auto, not `" + text + "`");
 }
 
@@ -33,7 +33,7 @@ void apply(DeviceOptions& o, const std::string& key, const std::string& value) {
     else if (key == "port") o.port = parse_port(value);
     else if (key == "name") o.name = value;
     else if (key == "framing") o.framing = parse_framing(value);
-    else if (key == "json") o.framing = em::Framing::json_lines;
+    else if (key == "json") o.framing = wire::Framing::json_lines;
     else if (key == "debug") o.debug = value == "true" ? 1 : std::atoi(value.c_str());
     else o.settings[key] = value;
 }

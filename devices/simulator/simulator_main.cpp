@@ -13,7 +13,7 @@
 #include <optional>
 #include <thread>
 
-#include "em/term_text.hpp"
+#include "wire/term_text.hpp"
 #include "indigolog_device/device_client.hpp"
 #include "simulator_script.hpp"
 
@@ -60,7 +60,7 @@ private:
     void loop() {
         std::string line;
         while (std::getline(std::cin, line)) {
-            std::string text(em::trim(line));
+            std::string text(wire::trim(line));
             if (!text.empty() && text.back() == '.') text.pop_back();
             if (text.empty()) continue;
             {

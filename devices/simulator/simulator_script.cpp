@@ -3,7 +3,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "em/term_text.hpp"
+#include "wire/term_text.hpp"
 
 namespace indigologd::devices {
 
@@ -13,10 +13,10 @@ namespace {
 // first top-level space where both sides read as terms.
 bool split_pair(const std::string& line, std::string* action, std::string* outcome) {
     for (std::size_t at = line.find(' '); at != std::string::npos; at = line.find(' ', at + 1)) {
-        const std::string left(em::trim(std::string_view(line).substr(0, at)));
-        const std::string right(em::trim(std::string_view(line).substr(at + 1)));
+        const std::string left(wire::trim(std::string_view(line).substr(0, at)));
+        const std::string right(wire::trim(std::string_view(line).substr(at + 1)));
         if (left.empty() || right.empty()) continue;
-        if ((left == "*" || em::check_term_syntax(left, 64).empty()) && em::check_term_syntax(right, 64).empty()) {
+        if ((left == "*" || wire::check_term_syntax(left, 64).empty()) && wire::check_term_syntax(right, 64).empty()) {
             *action = left;
             *outcome = right;
             return true;
@@ -54,7 +54,7 @@ void SimulatorScript::load(const std::string& path) {
 }
 
 void SimulatorScript::add_line(const std::string& raw, const std::string& where) {
-    std::string line(em::trim(raw));
+    std::string line(wire::trim(raw));
     if (line.empty() || line[0] == '%' || line[0] == '#') return;
     if (!line.empty() && line.back() == '.') line.pop_back();
     if (line[0] == '@') {
@@ -65,8 +65,8 @@ void SimulatorScript::add_line(const std::string& raw, const std::string& where)
         } catch (const std::exception&) {
             throw std::runtime_error(where + ": expected `@N code`");
         }
-        e.code = space == std::string::npos ? "" : std::string(em::trim(line.substr(space + 1)));
-        if (e.code.empty() || !em::check_term_syntax(e.code, 64).empty())
+        e.code = space == std::string::npos ? "" : std::string(wire::trim(line.substr(space + 1)));
+        if (e.code.empty() || !wire::check_term_syntax(e.code, 64).empty())
             throw std::runtime_error(where + ": expected `@N code` with a term as code");
         exogenous_.push_back(e);
         return;

@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
     spec.name = "sim";
     spec.command = std::string(TEST_BINARY_DIR) + "/indigolog-simulator quiet=1";
     if (framing == "json") spec.command += " --json";
-    spec.framing = framing == "term" ? em::Framing::modern_term : em::Framing::legacy_term;
+    spec.framing = framing == "term" ? wire::Framing::modern_term : wire::Framing::legacy_term;
     if (!environment.start_device(spec)) {
         std::fprintf(stderr, "em_roundtrip_bench: the simulator did not start\n");
         return 1;

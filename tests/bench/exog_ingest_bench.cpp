@@ -9,7 +9,7 @@
 //   exog_ingest_bench [--events N] [--connections C]
 #include "cycle/exog_port_handler.hpp"
 #include "cycle/exog_queue.hpp"
-#include "em/exog_server.hpp"
+#include "exog/exog_server.hpp"
 #include "log/log.hpp"
 #include "prolog/runtime.hpp"
 
@@ -107,9 +107,9 @@ int main(int argc, char** argv) {
     cycle::ExogQueue queue;
     IdleControl control;
     cycle::ExogPortHandler handler(queue, control, prolog::Runtime::prolog_dir());
-    em::ExogServerConfig config;
+    exog::ExogServerConfig config;
     config.lines_per_second = 0;  // the bench measures the port, not its rate limit
-    em::ExogServer server(config, handler);
+    exog::ExogServer server(config, handler);
     server.start();
 
     // Warm up: the first line loads exog_port.pl and attaches the engine.

@@ -12,13 +12,13 @@ if [ -z "$CLANG" ]; then
   echo "fuzz_framing: clang++ not found, skipped"
   exit 0
 fi
-em=$SOURCE_DIR/daemon/em
-sources=("$em/term_text.cpp" "$em/framing.cpp" "$em/frame_decoder.cpp" "$SOURCE_DIR/tests/e2e/em/fuzz/fuzz_framing.cpp")
+wire=$SOURCE_DIR/daemon/wire
+sources=("$wire/term_text.cpp" "$wire/framing.cpp" "$wire/frame_decoder.cpp" "$SOURCE_DIR/tests/e2e/em/fuzz/fuzz_framing.cpp")
 out=$BUILD_DIR/fuzz/fuzz_framing
 mkdir -p "$BUILD_DIR/fuzz/corpus"
 rebuild=0
 [ -x "$out" ] || rebuild=1
-for f in "${sources[@]}" "$em"/term_text.hpp "$em"/framing.hpp "$em"/frame_decoder.hpp; do
+for f in "${sources[@]}" "$wire"/term_text.hpp "$wire"/framing.hpp "$wire"/frame_decoder.hpp; do
   [ "$f" -nt "$out" ] && rebuild=1
 done
 if [ $rebuild = 1 ]; then

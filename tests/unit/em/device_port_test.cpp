@@ -24,13 +24,14 @@
 #include <vector>
 
 #include "../exog/test_client.hpp"
-#include "em/accept_backoff.hpp"
+#include "wire/accept_backoff.hpp"
 #include "em/device_process.hpp"
 #include "em/environment_manager.hpp"
 
 using namespace indigologd::em;
+namespace wire = indigologd::wire;
 using namespace std::chrono_literals;
-using indigologd::em::test::TestClient;
+using indigologd::test::TestClient;
 using Clock = std::chrono::steady_clock;
 
 namespace {
@@ -437,7 +438,7 @@ TEST(DevicePort, AcceptBacksOffOutOfDescriptors) {
 }
 
 TEST(AcceptBackoff, DoublesToTheCeilingAndLogsRarely) {
-    AcceptBackoff backoff(50ms, 1000ms, 10000ms);
+    wire::AcceptBackoff backoff(50ms, 1000ms, 10000ms);
     const auto t0 = Clock::now();
     std::vector<long> delays;
     int logged = 0;

@@ -20,6 +20,7 @@
 #include "em/environment_manager.hpp"
 
 using namespace indigologd::em;
+namespace wire = indigologd::wire;
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
@@ -90,7 +91,7 @@ std::string temp_file(const std::string& stem, const std::string& content) {
 
 DeviceSpec spec(const std::string& name, const std::string& command,
                 DeviceSpec::AddressArgs args = DeviceSpec::AddressArgs::legacy,
-                Framing framing = Framing::legacy_term) {
+                wire::Framing framing = wire::Framing::legacy_term) {
     DeviceSpec s;
     s.name = name;
     s.command = command;
@@ -310,7 +311,7 @@ TEST(EnvironmentManager, ModernPrologDeviceManagerUnchanged) {
     CollectingSink sink;
     EnvironmentManager em(quick_config(), nullptr, &sink);
     ASSERT_TRUE(em.start_device(spec("modern", "swipl " + kDevices + "/modern_device.pl",
-                                     DeviceSpec::AddressArgs::modern, Framing::modern_term)));
+                                     DeviceSpec::AddressArgs::modern, wire::Framing::modern_term)));
     EXPECT_EQ(em.execute(order("modern", "look(3)")).outcome, "1");
     EXPECT_EQ(em.execute(order("modern", "look(1)")).outcome, "0");
     EXPECT_EQ(em.execute(order("modern", "say('Hi there')")).outcome, "'Hi there'");
@@ -346,7 +347,7 @@ TEST(EnvironmentManager, DeviceStartedElsewhereIsNotTaken) {
 TEST(EnvironmentManager, LaunchCallbackStartsADeviceWithoutCommand) {
     EnvironmentManager em(quick_config(), nullptr, nullptr);
     std::unique_ptr<DeviceProcess> process;
-    const DeviceSpec launched = spec("launched", "", DeviceSpec::AddressArgs::none, Framing::modern_term);
+    const DeviceSpec launched = spec("launched", "", DeviceSpec::AddressArgs::none, wire::Framing::modern_term);
     EXPECT_TRUE(em.start_device(launched, [&] {
         process = DeviceProcess::spawn(kSimulator + " default=l --port " + std::to_string(em.port()), false);
         return true;

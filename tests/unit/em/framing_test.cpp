@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "em/frame_decoder.hpp"
-#include "em/framing.hpp"
-#include "em/term_text.hpp"
+#include "wire/frame_decoder.hpp"
+#include "wire/framing.hpp"
+#include "wire/term_text.hpp"
 
-using namespace indigologd::em;
+using namespace indigologd::wire;
 
 namespace {
 

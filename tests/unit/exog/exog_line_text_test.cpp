@@ -1,8 +1,8 @@
-#include "em/exog_line_text.hpp"
+#include "exog/exog_line_text.hpp"
 
 #include <gtest/gtest.h>
 
-namespace indigologd::em {
+namespace indigologd::exog {
 namespace {
 
 TEST(ExogLineText, PlainTermPassesThrough) {
@@ -55,4 +55,4 @@ TEST(ExogLineText, ExcerptIsPrintableAndShort) {
 }
 
 }  // namespace
-}  // namespace indigologd::em
+}  // namespace indigologd::exog

@@ -2,7 +2,7 @@
 // lines (on the server's thread, with an engine of its own), accepted events
 // reach the sink in order, system requests reach the cycle.
 #include "cycle/exog_port_handler.hpp"
-#include "em/exog_server.hpp"
+#include "exog/exog_server.hpp"
 #include "prolog/runtime.hpp"
 
 #include "test_client.hpp"
@@ -21,7 +21,7 @@ namespace indigologd::cycle {
 namespace {
 
 using namespace std::chrono_literals;
-using em::test::TestClient;
+using indigologd::test::TestClient;
 
 class RecordingSink : public em::ExogSink {
 public:
@@ -80,7 +80,7 @@ const auto* const g_domain = ::testing::AddGlobalTestEnvironment(new PrologDomai
 class ExogPortHandlerTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        server_ = std::make_unique<em::ExogServer>(em::ExogServerConfig{}, handler_);
+        server_ = std::make_unique<exog::ExogServer>(exog::ExogServerConfig{}, handler_);
         server_->start();
     }
     void TearDown() override { server_->stop(); }
@@ -88,7 +88,7 @@ protected:
     RecordingSink sink_;
     FakeControl control_;
     ExogPortHandler handler_{sink_, control_, prolog::Runtime::prolog_dir()};
-    std::unique_ptr<em::ExogServer> server_;
+    std::unique_ptr<exog::ExogServer> server_;
 };
 
 TEST_F(ExogPortHandlerTest, AcceptedActionIsQueuedWithItsArrival) {

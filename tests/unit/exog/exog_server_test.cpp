@@ -1,4 +1,4 @@
-#include "em/exog_server.hpp"
+#include "exog/exog_server.hpp"
 
 #include "test_client.hpp"
 
@@ -12,11 +12,11 @@
 #include <thread>
 #include <vector>
 
-namespace indigologd::em {
+namespace indigologd::exog {
 namespace {
 
 using namespace std::chrono_literals;
-using test::TestClient;
+using indigologd::test::TestClient;
 
 // Replies "ok LINE" and remembers what it saw; "throw" makes it fail.
 class RecordingHandler : public ExogLineHandler {
@@ -353,4 +353,4 @@ TEST_F(ExogServerTest, StopClosesOpenConnections) {
 }
 
 }  // namespace
-}  // namespace indigologd::em
+}  // namespace indigologd::exog

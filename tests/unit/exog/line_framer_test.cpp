@@ -1,13 +1,14 @@
-#include "em/line_framer.hpp"
-#include "em/line_rate_limiter.hpp"
+#include "wire/line_framer.hpp"
+#include "exog/line_rate_limiter.hpp"
 
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
 
-namespace indigologd::em {
+namespace indigologd::wire {
 namespace {
+using exog::LineRateLimiter;
 
 struct Collected {
     std::vector<std::string> lines;
@@ -106,4 +107,4 @@ TEST(LineRateLimiter, ZeroRateMeansNoLimit) {
 }
 
 }  // namespace
-}  // namespace indigologd::em
+}  // namespace indigologd::wire

@@ -14,7 +14,7 @@
 #include <string>
 #include <string_view>
 
-namespace indigologd::em::test {
+namespace indigologd::test {
 
 class TestClient {
 public:
@@ -104,4 +104,4 @@ private:
     bool eof_ = false;
 };
 
-}  // namespace indigologd::em::test
+}  // namespace indigologd::test

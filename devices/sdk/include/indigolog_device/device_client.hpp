@@ -53,8 +53,8 @@ public:
     const std::string& name() const { return name_; }
 
 private:
-    bool send(const em::Message& message);
-    em::Framing write_framing() const;
+    bool send(const wire::Message& message);
+    wire::Framing write_framing() const;
 
     DeviceOptions options_;
     std::string name_;
@@ -63,7 +63,7 @@ private:
     std::function<void(const ActionRequest&, const std::string&)> executed_hook_;
     int fd_ = -1;
     std::mutex write_mutex_;
-    em::Framing em_framing_ = em::Framing::unknown;  // as detected from the EM's bytes
+    wire::Framing em_framing_ = wire::Framing::unknown;  // as detected from the EM's bytes
 };
 
 }  // namespace indigologd::devices

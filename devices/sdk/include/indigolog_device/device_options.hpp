@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "em/framing.hpp"
+#include "wire/framing.hpp"
 
 namespace indigologd::devices {
 
@@ -16,7 +16,7 @@ struct DeviceOptions {
     unsigned short port = 0;  // 0: not given
     std::string name;         // announced in the JSON hello; the device's default otherwise
     // What the device writes: unknown = the EM's own framing, as first seen.
-    em::Framing framing = em::Framing::unknown;
+    wire::Framing framing = wire::Framing::unknown;
     int debug = 0;
     // Every other `name=value`, `--name value` or `--flag` ("true").
     std::map<std::string, std::string> settings;

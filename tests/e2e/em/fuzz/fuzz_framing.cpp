@@ -1,4 +1,4 @@
-// libFuzzer target for the device framing (daemon/em/framing, frame_decoder,
+// libFuzzer target for the device framing (daemon/wire/framing, frame_decoder,
 // term_text). Built and run for a bounded time by ../fuzz_framing.sh.
 // Properties checked besides "no crash, no sanitizer report":
 //  - the decoder never holds more than one frame's worth of bytes;
@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "em/frame_decoder.hpp"
-#include "em/framing.hpp"
+#include "wire/frame_decoder.hpp"
+#include "wire/framing.hpp"
 
-using namespace indigologd::em;
+using namespace indigologd::wire;
 
 namespace {
 

@@ -1,6 +1,6 @@
-#include "em/line_framer.hpp"
+#include "wire/line_framer.hpp"
 
-namespace indigologd::em {
+namespace indigologd::wire {
 
 LineFramer::Status LineFramer::feed(std::string_view bytes, const LineCallback& on_line) {
     if (spent_) return Status::stopped;
@@ -56,4 +56,4 @@ LineFramer::Status LineFramer::deliver(std::string_view line, const LineCallback
     return Status::ok;
 }
 
-}  // namespace indigologd::em
+}  // namespace indigologd::wire

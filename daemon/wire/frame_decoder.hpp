@@ -10,9 +10,9 @@
 #include <string>
 #include <string_view>
 
-#include "em/framing.hpp"
+#include "wire/framing.hpp"
 
-namespace indigologd::em {
+namespace indigologd::wire {
 
 struct FrameEvent {
     enum class Kind { message, bad_frame };
@@ -47,4 +47,4 @@ private:
     std::string failure_;
 };
 
-}  // namespace indigologd::em
+}  // namespace indigologd::wire

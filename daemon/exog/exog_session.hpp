@@ -3,10 +3,10 @@
 // lines in an async loop, hands each to the line handler, and writes the
 // replies back in order, one write in flight at a time. Lifetime is held by
 // the pending async operations (shared_from_this).
-#include "em/exog_line_handler.hpp"
-#include "em/exog_server_config.hpp"
-#include "em/line_framer.hpp"
-#include "em/line_rate_limiter.hpp"
+#include "exog/exog_line_handler.hpp"
+#include "exog/exog_server_config.hpp"
+#include "wire/line_framer.hpp"
+#include "exog/line_rate_limiter.hpp"
 
 #include <boost/asio.hpp>
 
@@ -15,7 +15,7 @@
 #include <memory>
 #include <string>
 
-namespace indigologd::em {
+namespace indigologd::exog {
 
 class ExogSession : public std::enable_shared_from_this<ExogSession> {
 public:
@@ -60,7 +60,7 @@ private:
     std::string peer_;
 
     std::array<char, 16 * 1024> read_buffer_{};
-    LineFramer framer_;
+    wire::LineFramer framer_;
     LineRateLimiter rate_;
     std::chrono::steady_clock::time_point chunk_received_;
 
@@ -74,4 +74,4 @@ private:
     bool closed_ = false;
 };
 
-}  // namespace indigologd::em
+}  // namespace indigologd::exog

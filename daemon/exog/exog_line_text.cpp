@@ -1,10 +1,10 @@
-#include "em/exog_line_text.hpp"
+#include "exog/exog_line_text.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
 
-namespace indigologd::em {
+namespace indigologd::exog {
 
 namespace {
 
@@ -76,4 +76,4 @@ std::string line_excerpt(std::string_view line, std::size_t max_chars) {
     return out;
 }
 
-}  // namespace indigologd::em
+}  // namespace indigologd::exog

@@ -1,8 +1,8 @@
-#include "em/line_rate_limiter.hpp"
+#include "exog/line_rate_limiter.hpp"
 
 #include <algorithm>
 
-namespace indigologd::em {
+namespace indigologd::exog {
 
 LineRateLimiter::LineRateLimiter(double lines_per_second, double burst, Clock::time_point now)
     : rate_(lines_per_second), burst_(std::max(1.0, burst)), tokens_(burst_), last_(now) {}
@@ -19,4 +19,4 @@ bool LineRateLimiter::allow(Clock::time_point now) {
     return true;
 }
 
-}  // namespace indigologd::em
+}  // namespace indigologd::exog

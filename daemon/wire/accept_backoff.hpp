@@ -9,7 +9,7 @@
 #include <chrono>
 #include <string>
 
-namespace indigologd::em {
+namespace indigologd::wire {
 
 class AcceptBackoff {
 public:
@@ -40,4 +40,4 @@ private:
     Clock::time_point last_log_{};
 };
 
-}  // namespace indigologd::em
+}  // namespace indigologd::wire

@@ -1,8 +1,8 @@
-#include "em/frame_decoder.hpp"
+#include "wire/frame_decoder.hpp"
 
-#include "em/term_text.hpp"
+#include "wire/term_text.hpp"
 
-namespace indigologd::em {
+namespace indigologd::wire {
 
 FrameDecoder::FrameDecoder(FrameLimits limits, Framing framing) : limits_(limits), framing_(framing) {}
 
@@ -66,4 +66,4 @@ std::optional<FrameEvent> FrameDecoder::next() {
     return std::nullopt;
 }
 
-}  // namespace indigologd::em
+}  // namespace indigologd::wire

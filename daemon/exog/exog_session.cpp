@@ -1,13 +1,13 @@
-#include "em/exog_session.hpp"
+#include "exog/exog_session.hpp"
 
-#include "em/exog_line_text.hpp"
+#include "exog/exog_line_text.hpp"
 #include "log/log.hpp"
 
 #include <algorithm>
 #include <exception>
 #include <sstream>
 
-namespace indigologd::em {
+namespace indigologd::exog {
 
 namespace asio = boost::asio;
 using boost::system::error_code;
@@ -117,7 +117,7 @@ void ExogSession::on_read(const error_code& error, std::size_t bytes) {
         return;
     }
     const auto status = framer_.feed(std::string_view(read_buffer_.data(), bytes), serve);
-    if (status == LineFramer::Status::line_too_long) {
+    if (status == wire::LineFramer::Status::line_too_long) {
         log::warn(kLog) << peer_ << ": line longer than " << config_.max_line_bytes
                         << " bytes, closing the connection";
         close_after("error line too long (more than " + std::to_string(config_.max_line_bytes) +
@@ -238,4 +238,4 @@ bool ExogSession::reply_backlog_full() const {
     return queued_.size() + writing_.size() > config_.max_pending_reply_bytes;
 }
 
-}  // namespace indigologd::em
+}  // namespace indigologd::exog

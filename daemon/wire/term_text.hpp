@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-namespace indigologd::em {
+namespace indigologd::wire {
 
 struct TermScan {
     enum class Status {
@@ -66,4 +66,4 @@ std::string_view trim(std::string_view text);
 // Prolog layout: space, tab, newline, carriage return, form feed, vertical tab.
 bool is_layout_char(char c);
 
-}  // namespace indigologd::em
+}  // namespace indigologd::wire

@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <string>
 
-namespace indigologd::em {
+namespace indigologd::exog {
 
 struct ExogServerConfig {
     std::string address = "127.0.0.1";  // loopback only unless told otherwise
@@ -31,4 +31,4 @@ struct ExogServerConfig {
     std::chrono::milliseconds idle_timeout{300000};
 };
 
-}  // namespace indigologd::em
+}  // namespace indigologd::exog

@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-namespace indigologd::em {
+namespace indigologd::exog {
 
 struct ExogLineText {
     bool ok = false;
@@ -24,4 +24,4 @@ bool is_valid_utf8(std::string_view bytes);
 // A short, printable rendering of untrusted bytes for log lines.
 std::string line_excerpt(std::string_view line, std::size_t max_chars = 80);
 
-}  // namespace indigologd::em
+}  // namespace indigologd::exog

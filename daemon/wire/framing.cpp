@@ -1,4 +1,4 @@
-#include "em/framing.hpp"
+#include "wire/framing.hpp"
 
 #include <cerrno>
 #include <algorithm>
@@ -7,9 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "em/term_text.hpp"
+#include "wire/term_text.hpp"
 
-namespace indigologd::em {
+namespace indigologd::wire {
 
 namespace {
 
@@ -354,4 +354,4 @@ std::string encode_message(Framing framing, const Message& message) {
     return {};
 }
 
-}  // namespace indigologd::em
+}  // namespace indigologd::wire

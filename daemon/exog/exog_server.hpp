@@ -4,9 +4,9 @@
 // system requests. It frames lines and enforces the limits of
 // ExogServerConfig; what a line means is up to the ExogLineHandler it is
 // given. It knows no Prolog and no cycle.
-#include "em/accept_backoff.hpp"
-#include "em/exog_line_handler.hpp"
-#include "em/exog_server_config.hpp"
+#include "wire/accept_backoff.hpp"
+#include "exog/exog_line_handler.hpp"
+#include "exog/exog_server_config.hpp"
 
 #include <boost/asio.hpp>
 
@@ -15,7 +15,7 @@
 #include <thread>
 #include <unordered_map>
 
-namespace indigologd::em {
+namespace indigologd::exog {
 
 class ExogSession;
 
@@ -49,7 +49,7 @@ private:
     boost::asio::io_context io_;
     boost::asio::ip::tcp::acceptor acceptor_;
     boost::asio::steady_timer accept_retry_;
-    AcceptBackoff backoff_;  // server thread only
+    wire::AcceptBackoff backoff_;  // server thread only
     std::thread thread_;
     // Owned by the server's thread. Refused connections are here too (until
     // their error reply is out), so that stop() closes them as well.
@@ -64,4 +64,4 @@ private:
     bool stopped_ = false;
 };
 
-}  // namespace indigologd::em
+}  // namespace indigologd::exog

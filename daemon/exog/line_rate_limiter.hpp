@@ -4,7 +4,7 @@
 // that floods, while a script sending thousands of events at once still fits.
 #include <chrono>
 
-namespace indigologd::em {
+namespace indigologd::exog {
 
 class LineRateLimiter {
 public:
@@ -22,4 +22,4 @@ private:
     Clock::time_point last_;
 };
 
-}  // namespace indigologd::em
+}  // namespace indigologd::exog

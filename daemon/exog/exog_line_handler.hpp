@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-namespace indigologd::em {
+namespace indigologd::exog {
 
 class ExogLineHandler {
 public:
@@ -20,4 +20,4 @@ public:
                                     std::chrono::steady_clock::time_point received) = 0;
 };
 
-}  // namespace indigologd::em
+}  // namespace indigologd::exog

@@ -1,8 +1,8 @@
-#include "em/accept_backoff.hpp"
+#include "wire/accept_backoff.hpp"
 
 #include <algorithm>
 
-namespace indigologd::em {
+namespace indigologd::wire {
 
 AcceptBackoff::AcceptBackoff(std::chrono::milliseconds first, std::chrono::milliseconds most,
                              std::chrono::milliseconds log_every)
@@ -32,4 +32,4 @@ long AcceptBackoff::succeeded() {
     return failures;
 }
 
-}  // namespace indigologd::em
+}  // namespace indigologd::wire

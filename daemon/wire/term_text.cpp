@@ -1,9 +1,9 @@
-#include "em/term_text.hpp"
+#include "wire/term_text.hpp"
 
 #include <algorithm>
 #include <cstring>
 
-namespace indigologd::em {
+namespace indigologd::wire {
 
 namespace {
 
@@ -389,4 +389,4 @@ std::string quote_atom(std::string_view text) {
     return quoted;
 }
 
-}  // namespace indigologd::em
+}  // namespace indigologd::wire

@@ -7,9 +7,9 @@
 #include <string>
 #include <string_view>
 
-#include "em/term_text.hpp"
+#include "wire/term_text.hpp"
 
-namespace indigologd::em {
+namespace indigologd::wire {
 
 enum class Framing {
     unknown,      // not decided yet (no significant byte seen)
@@ -67,4 +67,4 @@ Decoded decode_frame(Framing framing, std::string_view frame, const FrameLimits&
 // JSON framing: the term framings give an empty string for it.
 std::string encode_message(Framing framing, const Message& message);
 
-}  // namespace indigologd::em
+}  // namespace indigologd::wire

@@ -1,9 +1,9 @@
-#include "em/exog_server.hpp"
+#include "exog/exog_server.hpp"
 
-#include "em/exog_session.hpp"
+#include "exog/exog_session.hpp"
 #include "log/log.hpp"
 
-namespace indigologd::em {
+namespace indigologd::exog {
 
 namespace asio = boost::asio;
 using boost::system::error_code;
@@ -57,7 +57,7 @@ void ExogServer::on_accept(const error_code& error, asio::ip::tcp::socket socket
     if (error) {
         // Out of descriptors the same connection fails again at once: wait
         // (50 ms doubling to 1 s) and say so once in a while, not per try.
-        const AcceptBackoff::Retry retry = backoff_.failed();
+        const wire::AcceptBackoff::Retry retry = backoff_.failed();
         if (retry.log) {
             auto line = log::warn(kLog);
             line << "accept failed: " << error.message() << "; retrying in " << retry.delay.count() << " ms";
@@ -105,4 +105,4 @@ void ExogServer::close_everything() {
     connections_.clear();
 }
 
-}  // namespace indigologd::em
+}  // namespace indigologd::exog

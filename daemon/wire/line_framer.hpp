@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-namespace indigologd::em {
+namespace indigologd::wire {
 
 class LineFramer {
 public:
@@ -41,4 +41,4 @@ private:
     bool spent_ = false;
 };
 
-}  // namespace indigologd::em
+}  // namespace indigologd::wire
