@@ -1,6 +1,10 @@
 #include "em/device_connection.hpp"
 
 #include <fcntl.h>
+#include <sys/socket.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include "log/log.hpp"
 
@@ -28,8 +32,11 @@ std::string DeviceConnection::label() const { return label_; }
 
 void DeviceConnection::prefer_framing(wire::Framing framing) { preferred_ = framing; }
 
-wire::Framing DeviceConnection::write_framing() {
-    if (written_ == wire::Framing::unknown) written_ = decoder_.framing() != wire::Framing::unknown ? decoder_.framing() : preferred_;
+wire::Framing DeviceConnection::write_framing_locked() {
+    if (written_ == wire::Framing::unknown) {
+        const wire::Framing read = read_framing_.load();
+        written_ = read != wire::Framing::unknown ? read : preferred_.load();
+    }
     return written_;
 }
 
@@ -47,6 +54,7 @@ void DeviceConnection::read_more() {
 void DeviceConnection::handle_bytes(std::size_t n) {
     decoder_.feed(std::string_view(read_buffer_.data(), n));
     while (auto event = decoder_.next()) {
+        if (read_framing_.load() == wire::Framing::unknown) read_framing_ = decoder_.framing();
         if (closing_) return;
         if (event->kind == wire::FrameEvent::Kind::bad_frame) {
             ++bad_frames_;
@@ -67,27 +75,57 @@ void DeviceConnection::handle_bytes(std::size_t n) {
 }
 
 void DeviceConnection::send(const wire::Message& message) {
-    auto self = shared_from_this();
-    asio::post(socket_.get_executor(), [self, message] {
-        if (self->closed_) return;
-        std::string frame = wire::encode_message(self->write_framing(), message);
-        if (frame.empty()) return;
-        self->write_queue_.push_back(std::move(frame));
-        if (self->write_queue_.size() == 1) self->write_next();
-    });
+    std::lock_guard<std::mutex> lock(write_mutex_);
+    if (closed_) return;
+    std::string frame = wire::encode_message(write_framing_locked(), message);
+    if (frame.empty()) return;
+    if (write_queue_.empty()) {
+        // Nothing queued: written here, on the caller's thread, with one
+        // send(2) and no hand-off to the io thread (an action's order is on
+        // the wire before the caller starts waiting). The socket is ours to
+        // write while the mutex is held: closed() takes it too.
+        const ssize_t n = ::send(socket_.native_handle(), frame.data(), frame.size(), MSG_DONTWAIT | MSG_NOSIGNAL);
+        if (n == static_cast<ssize_t>(frame.size())) return;
+        if (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR) {
+            const std::string why = std::string("write failed: ") + std::strerror(errno);
+            auto self = shared_from_this();
+            asio::post(socket_.get_executor(), [self, why] { self->closed(why); });
+            return;
+        }
+        if (n > 0) frame.erase(0, static_cast<std::size_t>(n));
+    }
+    // The rest (a full socket buffer, or frames before it still queued) goes
+    // out from the io thread, in order.
+    write_queue_.push_back(std::move(frame));
+    if (write_queue_.size() == 1) {
+        auto self = shared_from_this();
+        asio::post(socket_.get_executor(), [self] { self->write_next(); });
+    }
 }
 
 void DeviceConnection::write_next() {
+    // io thread; the front frame stays put while it is written (a deque
+    // keeps its elements where they are when others are pushed).
+    const std::string* front = nullptr;
+    {
+        std::lock_guard<std::mutex> lock(write_mutex_);
+        if (closed_ || write_queue_.empty()) return;
+        front = &write_queue_.front();
+    }
     auto self = shared_from_this();
-    asio::async_write(socket_, asio::buffer(write_queue_.front()),
-                      [self](const boost::system::error_code& ec, std::size_t) {
-                          if (ec) {
-                              self->closed("write failed: " + ec.message());
-                              return;
-                          }
-                          self->write_queue_.pop_front();
-                          if (!self->write_queue_.empty()) self->write_next();
-                      });
+    asio::async_write(socket_, asio::buffer(*front), [self](const boost::system::error_code& ec, std::size_t) {
+        if (ec) {
+            self->closed("write failed: " + ec.message());
+            return;
+        }
+        bool more;
+        {
+            std::lock_guard<std::mutex> lock(self->write_mutex_);
+            if (!self->write_queue_.empty()) self->write_queue_.pop_front();
+            more = !self->write_queue_.empty();
+        }
+        if (more) self->write_next();
+    });
 }
 
 void DeviceConnection::close(const std::string& reason) {
@@ -98,11 +136,16 @@ void DeviceConnection::close(const std::string& reason) {
 }
 
 void DeviceConnection::closed(const std::string& reason) {
-    if (closed_) return;
-    closed_ = true;
-    boost::system::error_code ignored;
-    socket_.shutdown(asio::ip::tcp::socket::shutdown_both, ignored);
-    socket_.close(ignored);
+    {
+        // Under the write lock: a caller writing directly never meets a
+        // closed (or reused) descriptor.
+        std::lock_guard<std::mutex> lock(write_mutex_);
+        if (closed_) return;
+        closed_ = true;
+        boost::system::error_code ignored;
+        socket_.shutdown(asio::ip::tcp::socket::shutdown_both, ignored);
+        socket_.close(ignored);
+    }
     if (handlers_.on_closed) handlers_.on_closed(shared_from_this(), reason);
 }
 

@@ -2,7 +2,8 @@
 // One device manager's TCP connection, in the shape of Asio's chat server:
 // it owns its socket and read buffer, runs an async read loop that frames the
 // bytes (FrameDecoder) and hands each complete message to its owner, and
-// sends queued frames one at a time. Its lifetime is held by the pending
+// sends each frame from the caller's thread (queued frames one at a time
+// from the io thread when the socket is full). Its lifetime is held by the pending
 // asynchronous operations (shared_from_this). All handlers run on the
 // io_context's thread; send() may be called from any thread.
 #include <boost/asio.hpp>
@@ -12,6 +13,7 @@
 #include <deque>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include "wire/frame_decoder.hpp"
@@ -41,7 +43,7 @@ public:
     // device's own bytes have shown its framing. Once something is written,
     // the framing of this direction never changes: a device that has read
     // one framing keeps reading it.
-    void prefer_framing(wire::Framing framing);
+    void prefer_framing(wire::Framing framing);  // any thread
     // For log lines: the device name once bound, else the peer address.
     void set_label(const std::string& label);
     std::string label() const;
@@ -59,20 +61,23 @@ private:
     void handle_bytes(std::size_t n);
     void write_next();
     void closed(const std::string& reason);
-    wire::Framing write_framing();
+    wire::Framing write_framing_locked();  // write_mutex_ held
 
     boost::asio::ip::tcp::socket socket_;
     wire::FrameDecoder decoder_;
     Handlers handlers_;
     std::array<char, 16 * 1024> read_buffer_{};
-    std::deque<std::string> write_queue_;
-    wire::Framing preferred_ = wire::Framing::legacy_term;
-    wire::Framing written_ = wire::Framing::unknown;  // fixed by the first frame sent
+    // send() runs on any thread; the io thread writes what it could not.
+    std::mutex write_mutex_;
+    std::deque<std::string> write_queue_;  // write_mutex_
+    std::atomic<wire::Framing> preferred_{wire::Framing::legacy_term};
+    std::atomic<wire::Framing> read_framing_{wire::Framing::unknown};  // as the decoder found it
+    wire::Framing written_ = wire::Framing::unknown;  // write_mutex_; fixed by the first frame sent
     std::string label_;
     std::string peer_;
     long frames_seen_ = 0;
     long bad_frames_ = 0;
-    bool closed_ = false;
+    bool closed_ = false;  // write_mutex_ (written on the io thread only)
     // Set by close() on any thread: no more frames are handed on, even those
     // already read, from the moment the owner decided to close.
     std::atomic<bool> closing_{false};

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <algorithm>
 #include <cstdlib>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -139,38 +140,168 @@ std::size_t json_depth(std::string_view line) {
     return deepest;
 }
 
+// The top-level members of a JSON object, as the decoder needs them: each
+// value is a string, an integer, another number (kept as its JSON text) or
+// something else. Device messages are flat objects of strings and integers;
+// reading those by hand (flat_json) costs a fraction of building a DOM, and
+// anything else goes through nlohmann-json (members_of) with the same result.
+struct JsonValue {
+    enum class Kind { string, integer, number, other };
+    Kind kind = Kind::other;
+    std::string text;  // string: its value; numbers: their JSON text
+    long integer = 0;
+};
+using JsonMembers = std::vector<std::pair<std::string, JsonValue>>;
+
+// The last member named `key`, as nlohmann-json keeps the last of duplicates.
+const JsonValue* member(const JsonMembers& members, std::string_view key) {
+    for (auto it = members.rbegin(); it != members.rend(); ++it)
+        if (it->first == key) return &it->second;
+    return nullptr;
+}
+
+// A string at `at` (just after its opening quote) without \u escapes,
+// control characters or bytes beyond ASCII (those are nlohmann's to check).
+bool flat_string(std::string_view line, std::size_t& at, std::string* out) {
+    out->clear();
+    while (at < line.size()) {
+        const char c = line[at++];
+        if (c == '"') return true;
+        if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x80) return false;
+        if (c != '\\') {
+            out->push_back(c);
+            continue;
+        }
+        if (at >= line.size()) return false;
+        switch (line[at++]) {
+            case '"': out->push_back('"'); break;
+            case '\\': out->push_back('\\'); break;
+            case '/': out->push_back('/'); break;
+            case 'b': out->push_back('\b'); break;
+            case 'f': out->push_back('\f'); break;
+            case 'n': out->push_back('\n'); break;
+            case 'r': out->push_back('\r'); break;
+            case 't': out->push_back('\t'); break;
+            default: return false;  // \u and anything else
+        }
+    }
+    return false;
+}
+
+bool json_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+
+// `{"k": "v", "n": 12}`: true with its members when `line` is exactly one
+// flat object of strings and integers (at most 18 digits); false for
+// anything else, which may still be valid JSON.
+bool flat_json(std::string_view line, JsonMembers* members) {
+    std::size_t at = 0;
+    const auto skip = [&] {
+        while (at < line.size() && json_space(line[at])) ++at;
+    };
+    skip();
+    if (at >= line.size() || line[at++] != '{') return false;
+    skip();
+    if (at < line.size() && line[at] == '}') {
+        ++at;
+    } else {
+        for (;;) {
+            skip();
+            if (at >= line.size() || line[at++] != '"') return false;
+            std::pair<std::string, JsonValue> entry;
+            if (!flat_string(line, at, &entry.first)) return false;
+            skip();
+            if (at >= line.size() || line[at++] != ':') return false;
+            skip();
+            if (at >= line.size()) return false;
+            JsonValue& value = entry.second;
+            if (line[at] == '"') {
+                ++at;
+                value.kind = JsonValue::Kind::string;
+                if (!flat_string(line, at, &value.text)) return false;
+            } else {
+                const std::size_t from = at;
+                if (line[at] == '-') ++at;
+                const std::size_t digits = at;
+                while (at < line.size() && line[at] >= '0' && line[at] <= '9') ++at;
+                const std::size_t count = at - digits;
+                if (count == 0 || count > 18 || (count > 1 && line[digits] == '0')) return false;
+                if (at < line.size() && (line[at] == '.' || line[at] == 'e' || line[at] == 'E')) return false;
+                value.kind = JsonValue::Kind::integer;
+                value.text.assign(line.substr(from, at - from));
+                value.integer = std::strtol(value.text.c_str(), nullptr, 10);
+                if (value.text == "-0") value.text = "0";  // as nlohmann prints it
+            }
+            members->push_back(std::move(entry));
+            skip();
+            if (at >= line.size()) return false;
+            const char c = line[at++];
+            if (c == '}') break;
+            if (c != ',') return false;
+        }
+    }
+    skip();
+    return at == line.size();
+}
+
+// The members of any JSON text through nlohmann-json; false when it is not
+// valid JSON, `*object` false when it is not an object.
+bool members_of(std::string_view line, JsonMembers* members, bool* object) {
+    const nlohmann::json j = nlohmann::json::parse(line.begin(), line.end(), nullptr, false);
+    if (j.is_discarded()) return false;
+    *object = j.is_object();
+    if (!*object) return true;
+    for (const auto& [key, v] : j.items()) {
+        JsonValue value;
+        if (v.is_string()) {
+            value.kind = JsonValue::Kind::string;
+            value.text = v.get<std::string>();
+        } else if (v.is_number_integer()) {
+            value.kind = JsonValue::Kind::integer;
+            value.text = v.dump();
+            value.integer = v.get<long>();
+        } else if (v.is_number()) {
+            value.kind = JsonValue::Kind::number;
+            value.text = v.dump();
+        }
+        members->emplace_back(key, std::move(value));
+    }
+    return true;
+}
+
 // A term-text field of a JSON message; numbers are taken as their text.
-bool json_term_field(const nlohmann::json& j, const char* key, std::string* out) {
-    const auto it = j.find(key);
-    if (it == j.end()) return false;
-    if (it->is_string()) *out = it->get<std::string>();
-    else if (it->is_number()) *out = it->dump();
-    else return false;
+bool json_term_field(const JsonMembers& j, const char* key, std::string* out) {
+    const JsonValue* v = member(j, key);
+    if (!v || v->kind == JsonValue::Kind::other) return false;
+    *out = v->text;
     return true;
 }
 
 Decoded decode_json(std::string_view line, const FrameLimits& limits) {
     line = trim(line);
-    if (json_depth(line) > limits.max_depth) return refuse("JSON nested too deeply");
-    const nlohmann::json j = nlohmann::json::parse(line.begin(), line.end(), nullptr, false);
-    if (j.is_discarded()) return refuse("not valid JSON");
-    if (!j.is_object()) return refuse("JSON message is not an object");
-    const auto type_it = j.find("type");
-    if (type_it == j.end() || !type_it->is_string()) return refuse("JSON message without a string \"type\"");
-    const std::string type = type_it->get<std::string>();
+    JsonMembers j;
+    if (limits.max_depth < 1 || !flat_json(line, &j)) {
+        j.clear();
+        if (json_depth(line) > limits.max_depth) return refuse("JSON nested too deeply");
+        bool object = false;
+        if (!members_of(line, &j, &object)) return refuse("not valid JSON");
+        if (!object) return refuse("JSON message is not an object");
+    }
+    const JsonValue* type_it = member(j, "type");
+    if (!type_it || type_it->kind != JsonValue::Kind::string) return refuse("JSON message without a string \"type\"");
+    const std::string& type = type_it->text;
     Message m;
     auto number = [&]() -> bool {
-        const auto it = j.find("n");
-        if (it == j.end() || !it->is_number_integer()) return false;
-        m.number = it->get<long>();
+        const JsonValue* it = member(j, "n");
+        if (!it || it->kind != JsonValue::Kind::integer) return false;
+        m.number = it->integer;
         return true;
     };
     if (type == "execute") {
         m.type = MessageType::execute;
         if (!number()) return refuse("execute without an integer \"n\"");
         if (!json_term_field(j, "code", &m.text)) return refuse("execute without a \"code\"");
-        const auto t = j.find("action_type");
-        m.sensing_action = t != j.end() && t->is_string() && t->get<std::string>() == "sensing";
+        const JsonValue* t = member(j, "action_type");
+        m.sensing_action = t && t->kind == JsonValue::Kind::string && t->text == "sensing";
     } else if (type == "sensing") {
         m.type = MessageType::sensing;
         if (!number()) return refuse("sensing without an integer \"n\"");
@@ -182,16 +313,16 @@ Decoded decode_json(std::string_view line, const FrameLimits& limits) {
         m.type = MessageType::terminate;
     } else if (type == "hello") {
         m.type = MessageType::hello;
-        const auto d = j.find("device");
-        if (d == j.end() || !d->is_string() || d->get<std::string>().empty())
+        const JsonValue* d = member(j, "device");
+        if (!d || d->kind != JsonValue::Kind::string || d->text.empty())
             return refuse("hello without a \"device\" name");
-        m.device = d->get<std::string>();
+        m.device = d->text;
         // The one-time secret the EM handed the device it started
         // (INDIGOLOGD_DEVICE_TOKEN); missing means empty, which the EM refuses.
-        const auto t = j.find("token");
-        if (t != j.end()) {
-            if (!t->is_string()) return refuse("hello with a \"token\" that is not a string");
-            m.token = t->get<std::string>();
+        const JsonValue* t = member(j, "token");
+        if (t) {
+            if (t->kind != JsonValue::Kind::string) return refuse("hello with a \"token\" that is not a string");
+            m.token = t->text;
         }
         return accept(std::move(m));
     } else {
@@ -241,7 +372,68 @@ std::string encode_modern(const Message& m) {
     return {};
 }
 
-std::string encode_json(const Message& m) {
+// A JSON string as nlohmann-json's dump() writes it; false (nothing
+// written) for text with bytes beyond ASCII, whose UTF-8 nlohmann checks.
+bool append_json_string(std::string& out, std::string_view text) {
+    for (const char c : text)
+        if (static_cast<unsigned char>(c) >= 0x80) return false;
+    out += '"';
+    for (const char c : text) {
+        switch (c) {
+            case '"': out += "\\\""; break;
+            case '\\': out += "\\\\"; break;
+            case '\b': out += "\\b"; break;
+            case '\f': out += "\\f"; break;
+            case '\n': out += "\\n"; break;
+            case '\r': out += "\\r"; break;
+            case '\t': out += "\\t"; break;
+            default:
+                if (static_cast<unsigned char>(c) < 0x20) {
+                    static const char* hex = "0123456789abcdef";
+                    out += "\\u00";
+                    out += hex[(c >> 4) & 15];
+                    out += hex[c & 15];
+                } else {
+                    out += c;
+                }
+        }
+    }
+    out += '"';
+    return true;
+}
+
+// The members in nlohmann-json's order (std::map: sorted by key), written
+// by hand: the same bytes as encode_json_dom, for ASCII text.
+bool encode_json_flat(const Message& m, std::string& out) {
+    out.reserve(64 + m.text.size());
+    switch (m.type) {
+        case MessageType::execute:
+            out += "{\"action_type\":";
+            out += m.sensing_action ? "\"sensing\"" : "\"nonsensing\"";
+            out += ",\"code\":";
+            if (!append_json_string(out, m.text)) return false;
+            out += ",\"n\":" + std::to_string(m.number) + ",\"type\":\"execute\"}\n";
+            return true;
+        case MessageType::sensing:
+            out += "{\"n\":" + std::to_string(m.number) + ",\"outcome\":";
+            if (!append_json_string(out, m.text)) return false;
+            out += ",\"type\":\"sensing\"}\n";
+            return true;
+        case MessageType::exog:
+            out += "{\"code\":";
+            if (!append_json_string(out, m.text)) return false;
+            out += ",\"type\":\"exog\"}\n";
+            return true;
+        case MessageType::terminate:
+            out += "{\"type\":\"terminate\"}\n";
+            return true;
+        case MessageType::hello:
+            return false;  // once per connection
+    }
+    return false;
+}
+
+std::string encode_json_dom(const Message& m) {
     nlohmann::json j;
     switch (m.type) {
         case MessageType::execute:
@@ -264,6 +456,12 @@ std::string encode_json(const Message& m) {
     }
     // Replacement keeps invalid UTF-8 from a device from throwing here.
     return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
+std::string encode_json(const Message& m) {
+    std::string out;
+    if (encode_json_flat(m, out)) return out;
+    return encode_json_dom(m);
 }
 
 }  // namespace
