@@ -47,6 +47,9 @@ run step build/tests/bench/step_bench
 [ -x build/tests/bench/exog_ingest_bench ] && run exog build/tests/bench/exog_ingest_bench
 [ -f tests/bench/exog_ingest_daemon.sh ] && run exog_daemon bash tests/bench/exog_ingest_daemon.sh
 run interrupt bash tests/bench/interrupt_latency.sh
+# reaction_us_idle_p50/p99, reaction_us_busy_p50/p99 and first_action_ms:
+# ping(I) from a client to pong(I) on a device of the benchmark's own.
+run reaction bash tests/bench/reaction.sh
 # soak_rss_kb_100k, soak_rss_kb_1m (1.1M actions: minutes) and port_flood_rss_growth_kb.
 run soak bash tests/bench/soak_rss.sh soak
 run port_flood bash tests/bench/soak_rss.sh flood

@@ -12,3 +12,7 @@ endforeach()
 if(TARGET em_roundtrip_bench AND TARGET indigolog-simulator)
   add_dependencies(em_roundtrip_bench indigolog-simulator)
 endif()
+
+# The reaction benchmark's device (tests/bench/reaction.sh): stamps each order.
+add_executable(reaction_device reaction_device.cpp)
+target_link_libraries(reaction_device PRIVATE indigolog_device_sdk)
