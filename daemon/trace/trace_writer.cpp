@@ -1,6 +1,7 @@
 #include "trace/trace_writer.hpp"
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <ctime>
 #include <stdexcept>
@@ -21,6 +22,19 @@ TraceWriter::TraceWriter(const std::string& path, bool append) : path_(path), na
 }
 
 TraceWriter::~TraceWriter() {
+    std::function<void()> hook;
+    {
+        std::unique_lock<std::mutex> lock(mutex_);
+        stopping_ = true;
+        flusher_wake_.notify_all();
+        if (flusher_.joinable()) {
+            lock.unlock();
+            flusher_.join();
+            lock.lock();
+        }
+        if (out_ && !buffer_.empty() && !failed_) write_locked(&hook);
+    }
+    if (hook) hook();
     if (owns_) std::fclose(out_);
     else if (out_) std::fflush(out_);
 }
@@ -37,29 +51,149 @@ std::string TraceWriter::iso8601(std::chrono::system_clock::time_point when) {
     return text;
 }
 
+std::string TraceWriter::time_text(std::chrono::system_clock::time_point when) {
+    // mutex_ held. The date and time of day change once a second: kept.
+    using namespace std::chrono;
+    const long ms = static_cast<long>(duration_cast<milliseconds>(when.time_since_epoch()).count());
+    const long second = ms / 1000;
+    if (second != time_second_) {
+        const std::string full = iso8601(when);
+        time_prefix_ = full.substr(0, full.size() - 5);  // without ".mmmZ"
+        time_second_ = second;
+    }
+    char millis[8];
+    std::snprintf(millis, sizeof millis, ".%03dZ", static_cast<int>(ms % 1000));
+    return time_prefix_ + millis;
+}
+
+namespace {
+
+// A JSON string, as nlohmann-json writes it; text beyond ASCII goes through
+// nlohmann-json, which replaces invalid UTF-8 (term texts come from Prolog
+// and the network: a bad byte never stops the trace).
+void append_string(std::string& out, const std::string& text) {
+    bool ascii = true;
+    for (const char c : text)
+        if (static_cast<unsigned char>(c) >= 0x80) ascii = false;
+    if (!ascii) {
+        out += nlohmann::json(text).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+        return;
+    }
+    out += '"';
+    for (const char c : text) {
+        switch (c) {
+            case '"': out += "\\\""; break;
+            case '\\': out += "\\\\"; break;
+            case '\b': out += "\\b"; break;
+            case '\f': out += "\\f"; break;
+            case '\n': out += "\\n"; break;
+            case '\r': out += "\\r"; break;
+            case '\t': out += "\\t"; break;
+            default:
+                if (static_cast<unsigned char>(c) < 0x20) {
+                    static const char* hex = "0123456789abcdef";
+                    out += "\\u00";
+                    out += hex[(c >> 4) & 15];
+                    out += hex[c & 15];
+                } else {
+                    out += c;
+                }
+        }
+    }
+    out += '"';
+}
+
+void append_member(std::string& out, const char* key, const std::string& value) {
+    out += ",\"";
+    out += key;
+    out += "\":";
+    append_string(out, value);
+}
+
+}  // namespace
+
 void TraceWriter::record(const std::string& kind, nlohmann::ordered_json fields) {
     if (!out_) return;
+    std::string text;
+    for (auto& [key, value] : fields.items()) {
+        if (key == "seq" || key == "time" || key == "kind") continue;  // the writer's own
+        text += ',';
+        text += nlohmann::json(key).dump();
+        text += ':';
+        text += value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    }
+    append(kind.c_str(), text);
+}
+
+void TraceWriter::append(const char* kind, const std::string& fields) {
     std::function<void()> hook;
     {
-        std::lock_guard<std::mutex> lock(mutex_);
+        std::unique_lock<std::mutex> lock(mutex_);
         if (ended_ || failed_) return;
-        nlohmann::ordered_json line = {{"seq", ++seq_},
-                                       {"time", iso8601(std::chrono::system_clock::now())},
-                                       {"kind", kind}};
-        for (auto& [key, value] : fields.items()) line[key] = value;
-        // Term texts come from Prolog and the network: never let a bad byte stop the trace.
-        std::string text = line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-        text += '\n';
-        if (kind == "end") ended_ = true;
-        errno = 0;
-        // Flushed per record: a reader follows the run, and a write error
-        // (full disk, closed pipe) shows at the record that met it.
-        if (std::fwrite(text.data(), 1, text.size(), out_) != text.size() || std::fflush(out_) != 0) {
-            fail_locked(errno);
-            hook = on_failure_;
+        const bool was_empty = buffer_.empty();
+        buffer_ += "{\"seq\":";
+        buffer_ += std::to_string(++seq_);
+        buffer_ += ",\"time\":\"";
+        buffer_ += time_text(std::chrono::system_clock::now());
+        buffer_ += "\",\"kind\":";
+        append_string(buffer_, kind);
+        buffer_ += fields;
+        buffer_ += "}\n";
+        const bool end = std::strcmp(kind, "end") == 0;
+        if (end) ended_ = true;
+        if (end || seq_ == 1 || buffer_.size() >= 64 * 1024) {
+            write_locked(&hook);
+        } else if (was_empty) {
+            if (!flusher_.joinable()) flusher_ = std::thread([this] { flusher_loop(); });
+            flusher_wake_.notify_one();
         }
     }
     if (hook) hook();
+}
+
+void TraceWriter::flusher_loop() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+        flusher_wake_.wait(lock, [&] { return stopping_ || !buffer_.empty(); });
+        if (stopping_) return;  // the destructor writes the rest
+        // Gather for a while: one write for every record of the interval.
+        flusher_wake_.wait_for(lock, flush_interval, [&] { return stopping_; });
+        if (stopping_) return;
+        std::function<void()> hook;
+        if (!failed_ && !buffer_.empty()) write_locked(&hook);
+        if (hook) {
+            lock.unlock();
+            hook();
+            lock.lock();
+        }
+    }
+}
+
+bool TraceWriter::write_locked(std::function<void()>* hook) {
+    if (buffer_.empty()) return !failed_;
+    errno = 0;
+    const bool ok = std::fwrite(buffer_.data(), 1, buffer_.size(), out_) == buffer_.size() && std::fflush(out_) == 0;
+    buffer_.clear();
+    if (buffer_.capacity() > 1024 * 1024) buffer_.shrink_to_fit();
+    if (!ok) {
+        // A write error (full disk, closed pipe) ends the trace at the batch that met it.
+        fail_locked(errno);
+        *hook = on_failure_;
+        return false;
+    }
+    return true;
+}
+
+bool TraceWriter::flush() {
+    if (!out_) return true;
+    std::function<void()> hook;
+    bool ok;
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        ok = !failed_ && write_locked(&hook);
+    }
+    if (hook) hook();
+    return ok;
 }
 
 void TraceWriter::fail_locked(int error) {
@@ -88,6 +222,8 @@ std::string TraceWriter::reopen() {
     if (!out_) return "no trace to reopen";
     if (!owns_) return "the trace goes to stdout: nothing to reopen";
     if (ended_ || failed_) return "the trace is closed: nothing to reopen";
+    std::function<void()> ignored;  // a failure here is logged; the hook runs on the next record
+    if (!buffer_.empty() && !write_locked(&ignored)) return "the trace is closed: nothing to reopen";
     std::FILE* fresh = std::fopen(path_.c_str(), "a");
     if (!fresh) return "cannot reopen the trace " + path_ + " (" + std::strerror(errno) + "): writing on to the old file";
     std::fclose(out_);
@@ -98,21 +234,39 @@ std::string TraceWriter::reopen() {
 void TraceWriter::action(const std::string& term, const std::string& device, long number,
                          const std::optional<std::string>& outcome) {
     if (!out_) return;
-    nlohmann::ordered_json fields = {{"term", term}, {"device", device}, {"n", number}};
-    if (outcome) fields["outcome"] = *outcome;
-    record("action", std::move(fields));
+    // Formatted by hand: the cycle writes one per action.
+    std::string fields;
+    fields.reserve(64 + term.size());
+    append_member(fields, "term", term);
+    append_member(fields, "device", device);
+    fields += ",\"n\":" + std::to_string(number);
+    if (outcome) append_member(fields, "outcome", *outcome);
+    append("action", fields);
 }
 
 void TraceWriter::exog(const std::string& term, const std::string& source,
                        std::chrono::system_clock::time_point arrived) {
     if (!out_) return;
-    record("exog", {{"term", term}, {"source", source}, {"arrived", iso8601(arrived)}});
+    std::string fields;
+    append_member(fields, "term", term);
+    append_member(fields, "source", source);
+    append_member(fields, "arrived", iso8601(arrived));
+    append("exog", fields);
 }
 
-void TraceWriter::system(const std::string& term) { record("system", {{"term", term}}); }
+void TraceWriter::system(const std::string& term) {
+    if (!out_) return;
+    std::string fields;
+    append_member(fields, "term", term);
+    append("system", fields);
+}
 
 void TraceWriter::device(const std::string& name, const std::string& event) {
-    record("device", {{"term", name}, {"event", event}});
+    if (!out_) return;
+    std::string fields;
+    append_member(fields, "term", name);
+    append_member(fields, "event", event);
+    append("device", fields);
 }
 
 void TraceWriter::end(const std::string& program, const std::string& status, long history_length) {

@@ -1,8 +1,16 @@
 #pragma once
-// The trace: one JSON object per line, flushed per event, with
-// a monotonic sequence number (docs/trace.md). Every action executed, every
-// sensing outcome, every exogenous event and the end of the run are written
-// as they happen, so a tool can follow (`tail -f`) or replay a run.
+// The trace: one JSON object per line, with a monotonic sequence number
+// (docs/trace.md). Every action executed, every sensing outcome, every
+// exogenous event and the end of the run are recorded as they happen, so a
+// tool can follow (`tail -f`) or replay a run.
+//
+// Off the hot path: a record is formatted on the caller's thread into a
+// buffer, and a writer thread of the trace's own writes what has gathered
+// at most flush_interval later, in one write. The first record and the
+// end record are written at once (an unwritable trace shows at the start;
+// the trace is complete when end() returns), and so is the buffer on
+// flush(), reopen() and destruction: a run that ends, by its program or by
+// a signal, leaves a complete trace.
 //
 // A trace that cannot be written (a full disk, /dev/full, a closed pipe on
 // stdout) is a fault of the run: the first failed write or flush marks the
@@ -14,7 +22,9 @@
 #include <functional>
 #include <mutex>
 #include <optional>
+#include <condition_variable>
 #include <string>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -26,6 +36,8 @@ public:
     // A file is emptied first (one trace, one run) unless `append` (--trace-append).
     // Throws std::runtime_error when the file cannot be opened.
     explicit TraceWriter(const std::string& path, bool append = false);
+    // How long a record may wait in the buffer before it is written.
+    static constexpr std::chrono::milliseconds flush_interval{10};
     TraceWriter(const TraceWriter&) = delete;
     TraceWriter& operator=(const TraceWriter&) = delete;
     ~TraceWriter();
@@ -67,8 +79,19 @@ public:
 
     static std::string iso8601(std::chrono::system_clock::time_point when);
 
+    // Writes what is buffered now (any thread); false when the trace has failed.
+    bool flush();
+
 private:
+    // `fields`: the record's members after seq, time and kind, as JSON text
+    // (`,"term":"up"`), or empty.
+    void append(const char* kind, const std::string& fields);
+    // Writes the buffer; false (the writer failed, `*hook` set to the hook
+    // to call outside the lock) on the first error.
+    bool write_locked(std::function<void()>* hook);
     void fail_locked(int error);
+    void flusher_loop();
+    std::string time_text(std::chrono::system_clock::time_point when);
 
     mutable std::mutex mutex_;
     std::FILE* out_ = nullptr;
@@ -81,6 +104,12 @@ private:
     std::string failure_;
     std::atomic<bool> failed_{false};
     std::function<void()> on_failure_;
+    std::string buffer_;      // formatted records not written yet
+    std::thread flusher_;     // started with the first buffered record
+    std::condition_variable flusher_wake_;
+    bool stopping_ = false;
+    long time_second_ = -1;   // the second time_prefix_ is for
+    std::string time_prefix_; // "2026-12-21T10:58:20"
 };
 
 }  // namespace indigologd::trace

@@ -27,7 +27,9 @@ grep -q 'INFO  status: 1 actions in the history, 0 events pending, waiting for a
 grep -q '"kind":"status","term":"status","history_length":1,.*"waiting":true' "$TRACE" \
   || fail "the status record is not what the agent is doing: $(grep status "$TRACE")"
 kill -USR1 "$daemon"
-wait_for 10 "a second status record" test "$(grep -c '"kind":"status"' "$TRACE")" -ge 2
+# (counted anew at each try: the trace writes records within its flush interval)
+status_records_at_least() { [ "$(grep -c '"kind":"status"' "$TRACE")" -ge "$1" ]; }
+wait_for 10 "a second status record" status_records_at_least 2
 alive "$daemon" || fail "the daemon died of SIGUSR1"
 
 reply=$(printf 'nudge\n' | timeout 20 nc -N 127.0.0.1 "$port")

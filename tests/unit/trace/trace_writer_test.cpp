@@ -1,14 +1,18 @@
 // The trace writer on real files: records, the end record last, reopening
-// after the file was moved (SIGHUP), and write errors (/dev/full).
+// after the file was moved (SIGHUP), write errors (/dev/full), and records
+// gathered by its writer thread: none lost, in order, each in the file soon.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
+#include <thread>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "trace/trace_writer.hpp"
 
@@ -87,6 +91,7 @@ TEST_F(TraceWriterTest, ReopenOfTheSameFileAppends) {
     trace.system("before");
     EXPECT_EQ(trace.reopen(), "reopened the trace " + path_);
     trace.system("after");
+    ASSERT_TRUE(trace.flush());  // records gather up to flush_interval otherwise
     const std::string text = slurp(path_);
     EXPECT_NE(text.find("before"), std::string::npos) << text;
     EXPECT_NE(text.find("after"), std::string::npos) << text;
@@ -131,6 +136,76 @@ TEST_F(TraceWriterTest, ReopenWithoutAFileDoesNothing) {
     TraceWriter out("-");
     EXPECT_EQ(out.name(), "stdout");
     EXPECT_NE(out.reopen().find("stdout"), std::string::npos);
+}
+
+TEST_F(TraceWriterTest, GatheredRecordsAreAllWrittenInOrder) {
+    {
+        TraceWriter trace(path_);
+        for (int i = 0; i < 5000; ++i) trace.action("inc(" + std::to_string(i) + ")", "internal", i + 1, std::nullopt);
+    }  // no end record: destruction writes the rest
+    std::ifstream in(path_);
+    std::string line;
+    long expected = 1;
+    while (std::getline(in, line)) {
+        const auto j = nlohmann::json::parse(line);
+        EXPECT_EQ(j.at("seq").get<long>(), expected) << line;
+        EXPECT_EQ(j.at("term").get<std::string>(), "inc(" + std::to_string(expected - 1) + ")");
+        ++expected;
+    }
+    EXPECT_EQ(expected, 5001);
+}
+
+TEST_F(TraceWriterTest, TheTraceIsCompleteWhenTheEndRecordReturns) {
+    TraceWriter trace(path_);
+    for (int i = 0; i < 100; ++i) trace.system("wait");
+    trace.end("[]", "final", 100);
+    EXPECT_EQ(lines(slurp(path_)), 101);  // the writer is still alive
+}
+
+TEST_F(TraceWriterTest, AFollowerSeesARecordWithoutAnyEnd) {
+    TraceWriter trace(path_);
+    trace.system("first");   // written at once
+    trace.system("second");  // gathered, then written by the writer thread
+    bool seen = false;
+    for (int i = 0; i < 500 && !seen; ++i) {
+        seen = slurp(path_).find("second") != std::string::npos;
+        if (!seen) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    EXPECT_TRUE(seen) << slurp(path_);
+    trace.system("third");
+    EXPECT_TRUE(trace.flush());
+    EXPECT_NE(slurp(path_).find("third"), std::string::npos);
+}
+
+TEST_F(TraceWriterTest, RecordsAreTheJsonTheyWereBefore) {
+    {
+        TraceWriter trace(path_);
+        trace.action("say('caf\xc3\xa9 \"x\"\\n')", "sim", 3, std::string("ok"));
+        trace.exog("bad\xff", "port", std::chrono::system_clock::time_point{});
+        trace.device("sim", "connected");
+        trace.record("debug", {{"term", "debug_exec"}, {"fluents", {{"loc", "kitchen"}}}, {"n", 2}});
+    }
+    std::ifstream in(path_);
+    std::string line;
+    std::vector<nlohmann::json> records;
+    while (std::getline(in, line)) records.push_back(nlohmann::json::parse(line));
+    ASSERT_EQ(records.size(), 4u);
+    EXPECT_EQ(records[0].at("kind"), "action");
+    EXPECT_EQ(records[0].at("term"), "say('caf\xc3\xa9 \"x\"\\n')");
+    EXPECT_EQ(records[0].at("device"), "sim");
+    EXPECT_EQ(records[0].at("n"), 3);
+    EXPECT_EQ(records[0].at("outcome"), "ok");
+    EXPECT_EQ(records[1].at("term"), "bad\xef\xbf\xbd");  // invalid UTF-8 replaced, never dropped
+    EXPECT_EQ(records[1].at("arrived"), "1970-01-01T00:00:00.000Z");
+    EXPECT_EQ(records[2].at("event"), "connected");
+    EXPECT_EQ(records[3].at("fluents").at("loc"), "kitchen");
+    EXPECT_EQ(records[3].at("n"), 2);
+    for (std::size_t i = 0; i < records.size(); ++i) {
+        EXPECT_EQ(records[i].at("seq"), static_cast<long>(i + 1));
+        const std::string time = records[i].at("time");
+        EXPECT_EQ(time.size(), 24u) << time;  // 2026-12-21T10:58:20.123Z
+        EXPECT_EQ(time.back(), 'Z');
+    }
 }
 
 TEST(TraceWriterFailure, AWriteErrorIsReportedOnceAndLaterRecordsAreDropped) {
