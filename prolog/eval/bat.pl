@@ -49,6 +49,7 @@ database too, so rolling never changes what a program does.
 
 :- dynamic
     db_val/2,             % Fluent, Value: progressed value ('$unknown' if forgotten)
+    db_gval/3,            % Hash, Fluent, Value: the same for a ground Fluent while \+ db_general
     db_executed/2,        % Key, Action: an action rolled past (Key: executed_key/2)
     db_sensed/2,          % Action, Outcome: last outcome of a rolled sensing action
     cached_val/4,         % Fluent, Length, History, Value
@@ -89,6 +90,7 @@ default_roll_policy(roll(10, 20, 0)).
 %   are scanned quickly.
 initializeDB :-
     retractall(db_val(_, _)),
+    retractall(db_gval(_, _, _)),
     retractall(db_executed(_, _)),
     retractall(db_sensed(_, _)),
     set_flag(bat_last_stop, 0),
@@ -236,7 +238,7 @@ form(C, Form) :-
     (   ground(C)
     ->  term_hash(C, Key)
     ;   term_attvars(C, [])
-    ->  variant_sha1(C, Key)
+    ->  variant_hash(C, Key)          % a key only: =@= decides
     ;   Key = none                      % constrained variables: not kept
     ),
     (   Key == none
@@ -538,11 +540,24 @@ regress([A|H], F, V) :-
     ).
 
 db_value(F, V) :-
-    (   db_val(F, V0)
+    (   stored_value(F, V0)
     ->  V = V0
     ;   defined(initially/2),
         user:initially(F, V0)
     ->  V = V0
+    ).
+
+% The progressed value of F. Values of ground fluents are kept by the
+% hash of the fluent (db_gval/3: found and replaced in constant time, as
+% many fluents share a name); once a non-ground fluent has a value
+% (db_general), every value is in db_val/2, newest first.
+stored_value(F, V) :-
+    (   db_general
+    ->  db_val(F, V)
+    ;   ground(F)
+    ->  term_hash(F, K),
+        db_gval(K, F, V)
+    ;   db_gval(_, F, V)
     ).
 
 cached_fluent(F) :-
@@ -784,13 +799,22 @@ store_effect(F-V) :-
     ground(F),
     \+ db_general,
     !,
-    (   retract(db_val(F, _))           % at most one value for a ground F
+    term_hash(F, K),
+    (   retract(db_gval(K, F, _))       % at most one value for a ground F
     ->  true
     ;   true
     ),
-    asserta(db_val(F, V)).
+    asserta(db_gval(K, F, V)).
 store_effect(F-V) :-
-    ( ground(F) -> true ; db_general -> true ; assertz(db_general) ),
+    (   ground(F)
+    ->  true
+    ;   db_general
+    ->  true
+    ;   % From now on every value is in db_val/2, where the newest of the
+        % values a fluent may take is found first.
+        forall(retract(db_gval(_, F0, V0)), assertz(db_val(F0, V0))),
+        assertz(db_general)
+    ),
     copy_term(F, Candidate),
     forall(( clause(db_val(Candidate, _), true, Ref),
              clause(db_val(Stored, _), true, Ref),
@@ -823,6 +847,15 @@ forget_executed(A) :-
 
 % The rolled-past actions are kept once each, most recent first, so that
 % haveExecuted/1 finds them in the order a full history would.
+remember_executed(A) :-
+    ground(A),
+    !,
+    term_hash(A, Key),                  % executed_key/2 of a ground action
+    (   retract(db_executed(Key, A))    % ground: unifying is being a variant
+    ->  true
+    ;   true
+    ),
+    asserta(db_executed(Key, A)).
 remember_executed(A) :-
     executed_key(A, Key),
     (   clause(db_executed(Key, A0), true, Ref),

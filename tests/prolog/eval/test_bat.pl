@@ -183,6 +183,15 @@ test(equivalence, [true(S1 == S2)]) :-
 test(equivalence_keep, [true(S1 == S2)]) :-
     random_run(off, S1),
     random_run(roll(3, 5, 2), S2).
+% Rolled one or two actions at a time, and in the default batches: ground
+% values kept by hash (db_gval/3) until a general effect (reset_all) moves
+% them all to db_val/2, the same values.
+test(equivalence_incremental, [true(S1 == S2)]) :-
+    random_run(off, S1),
+    random_run(roll(1, 2, 1), S2).
+test(equivalence_default, [true(S1 == S2)]) :-
+    random_run(off, S1),
+    random_run(default, S2).
 
 :- end_tests(progression).
 
