@@ -2,7 +2,8 @@
           [ load_application/2,       % +Files, -Errors
             main_program/3,           % +Controller, +Program, -E
             message_text/2,           % +Message, -Text
-            history_without/3         % +History, +Action, -History1
+            history_without/3,        % +History, +Action, -History1
+            load_checks/0
           ]).
 /** <module> The daemon's entry into Prolog
 
@@ -18,7 +19,29 @@ load an application and pick the program to run. The cycle itself is C++.
 :- use_module(em/execution_info, []).
 :- use_module(legacy/legacy, []).
 :- use_module(daemon/halt, []).
-:- use_module(check/check, []).        % --check, why a run failed (issue 12)
+:- dynamic checks_loaded/0, source_dir/1.
+% check/check (--check, controllers, why a run failed, --sensing) is loaded
+% by load_checks/0 when first needed: most runs start without it.
+:- prolog_load_context(directory, Dir), retractall(source_dir(_)), assertz(source_dir(Dir)).
+
+%!  load_checks is det.
+%
+%   Loads the modules of check/ (what indigologd tells the user about an
+%   application: --check, --controller, why a run failed, --sensing
+%   scripts) unless loaded already. The C++ side calls it before it calls
+%   any of them, so that a run that needs none starts without them.
+load_checks :-
+    checks_loaded,
+    !.
+load_checks :-
+    with_mutex(indigologd_checks,
+               (   checks_loaded
+               ->  true
+               ;   source_dir(Dir),
+                   directory_file_path(Dir, 'check/check', File),
+                   use_module(File, []),
+                   assertz(checks_loaded)
+               )).
 
 :- dynamic collecting_load_errors/0.
 

@@ -35,6 +35,7 @@ std::string joined(const std::vector<std::string>& items) {
 }
 
 int run_check(std::ostream& out) {
+    ensure_checks_loaded();
     prolog::Frame frame;
     static const prolog::Predicate check("app_check", "check_application", 1);
     static const prolog::Predicate lines("app_check", "finding_lines", 2);
@@ -54,6 +55,7 @@ int run_check(std::ostream& out) {
 }
 
 bool controller_offered(const std::string& text) {
+    ensure_checks_loaded();
     prolog::Frame frame;
     static const prolog::Predicate offered("app_check", "controller_offered", 1);
     term_t args = PL_new_term_refs(1);
@@ -75,7 +77,17 @@ bool program_is_variable(const std::string& text) {
 
 }  // namespace
 
+void ensure_checks_loaded() {
+    static const prolog::Predicate load("indigologd", "load_checks", 0);
+    static bool loaded = false;  // the cycle's and the main thread's calls do not overlap
+    if (loaded) return;
+    prolog::Frame frame;
+    if (!load.call(0)) throw prolog::PrologError("cannot load prolog/check");
+    loaded = true;
+}
+
 std::vector<std::string> offered_controllers(bool* open) {
+    ensure_checks_loaded();
     prolog::Frame frame;
     static const prolog::Predicate controllers("app_check", "controllers", 2);
     term_t args = PL_new_term_refs(2);

@@ -21,6 +21,10 @@ struct AppCheckOptions {
 // usage errors to the log.
 int check_before_run(const AppCheckOptions& options, std::ostream& out);
 
+// Loads prolog/check (indigologd:load_checks/0) unless loaded already:
+// call before any of its predicates. Throws prolog::PrologError.
+void ensure_checks_loaded();
+
 // The controllers the application offers (control(X), mainControl(X));
 // `open` is set when its own main/0 may accept others.
 std::vector<std::string> offered_controllers(bool* open = nullptr);

@@ -1,5 +1,6 @@
 #include "cycle/failure_reason.hpp"
 
+#include "cycle/app_check.hpp"
 #include "log/log.hpp"
 #include "prolog/frame.hpp"
 #include "prolog/predicate.hpp"
@@ -10,6 +11,7 @@ namespace indigologd::cycle {
 
 std::string failure_reason(term_t program, term_t history) {
     try {
+        ensure_checks_loaded();
         prolog::Frame frame;
         static const prolog::Predicate explain("why_failed", "explain_failure", 3);
         term_t args = PL_new_term_refs(3);

@@ -1,5 +1,7 @@
 #include "cycle/sensing_script.hpp"
 
+#include "cycle/app_check.hpp"
+
 #include <SWI-Prolog.h>
 
 #include <map>
@@ -25,6 +27,11 @@ std::string chars_of(term_t term) {
 
 void SensingScript::load(const std::string& path, em::InternalDevice& device) {
     path_ = path;
+    try {
+        ensure_checks_loaded();
+    } catch (const prolog::PrologError& error) {
+        throw std::runtime_error(error.what());
+    }
     prolog::Frame frame;
     static const prolog::Predicate read("sensing_script", "read_sensing_script", 2);
     term_t args = PL_new_term_refs(2);
