@@ -510,6 +510,7 @@ void Cycle::record_interrupt(const em::ExogEvent& cause, const std::string& text
                                 {"source", cause.source},
                                 {"latency_us", us(cause.received, interrupted_at_)},
                                 {"queued_after_us", us(cause.received, cause.queued)},
+                                {"signal_after_us", us(cause.received, interrupt_.last_thrown())},
                                 {"in_history_after_us", us(cause.received, std::chrono::steady_clock::now())}});
 }
 

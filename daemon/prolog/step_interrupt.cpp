@@ -47,6 +47,7 @@ void StepInterrupt::on_signal(int) {
     if (!self || !self->active_) return;
     std::uint64_t current = self->generation_.load();
     if (self->raised_generation_.load() != current) return;  // raised for an earlier step
+    self->thrown_at_ = std::chrono::steady_clock::now().time_since_epoch().count();
     term_t exception = PL_new_term_ref();
     if (PL_unify_term(exception, PL_FUNCTOR_CHARS, "indigologd_interrupt", 1,
                       PL_INT64, static_cast<int64_t>(current)))

@@ -1,5 +1,6 @@
 #pragma once
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 
 namespace indigologd::prolog {
@@ -32,6 +33,12 @@ public:
 
     std::uint64_t generation() const { return generation_.load(); }
 
+    // When the handler last threw out of a step (steady clock; epoch when
+    // never): splits an interrupt's latency into delivery and unwinding.
+    std::chrono::steady_clock::time_point last_thrown() const {
+        return std::chrono::steady_clock::time_point(std::chrono::steady_clock::duration(thrown_at_.load()));
+    }
+
 private:
     static void on_signal(int sig);
 
@@ -40,6 +47,7 @@ private:
     std::atomic<std::uint64_t> generation_{0};
     std::atomic<std::uint64_t> raised_generation_{0};
     std::atomic<bool> active_{false};
+    std::atomic<std::chrono::steady_clock::rep> thrown_at_{0};
 };
 
 }  // namespace indigologd::prolog
