@@ -2,62 +2,64 @@
 
 #include <arpa/inet.h>
 #include <dirent.h>
+#include <fcntl.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 namespace indigologd::em {
 
 namespace {
 
-// "0100007F:A3C2" -> the raw 32-bit address (as the kernel printed it) and port.
-bool parse_address(const std::string& text, unsigned long* address, unsigned* port) {
-    const auto colon = text.find(':');
-    if (colon != 8) return false;
-    // strtoul's end pointer points into the text it read: keep each part alive.
-    const std::string address_text = text.substr(0, 8);
-    const std::string port_text = text.substr(9);
-    char* end = nullptr;
-    *address = std::strtoul(address_text.c_str(), &end, 16);
-    if (*end) return false;
-    *port = static_cast<unsigned>(std::strtoul(port_text.c_str(), &end, 16));
-    return !*end;
-}
-
 // The inode of the socket whose local end is `from` and remote end `to`.
+// One sscanf per line (a busy machine has hundreds of sockets).
 std::optional<unsigned long> socket_inode(in_addr from, unsigned short from_port, in_addr to, unsigned short to_port) {
-    std::ifstream table("/proc/net/tcp");
+    std::FILE* table = std::fopen("/proc/net/tcp", "re");
     if (!table) return std::nullopt;
-    std::string line;
-    std::getline(table, line);  // header
-    while (std::getline(table, line)) {
-        std::istringstream fields(line);
-        std::string slot, local, remote, state, queues, timer, retransmits, uid, timeout;
-        unsigned long inode = 0;
-        if (!(fields >> slot >> local >> remote >> state >> queues >> timer >> retransmits >> uid >> timeout >> inode))
+    char line[512];
+    std::optional<unsigned long> found;
+    bool header = true;
+    while (std::fgets(line, sizeof line, table)) {
+        if (header) {
+            header = false;
             continue;
-        unsigned long la = 0, ra = 0;
+        }
+        unsigned long la = 0, ra = 0, inode = 0;
         unsigned lp = 0, rp = 0;
-        if (!parse_address(local, &la, &lp) || !parse_address(remote, &ra, &rp)) continue;
-        if (la == from.s_addr && lp == from_port && ra == to.s_addr && rp == to_port) return inode;
+        // sl local rem st tx:rx tr:when retrnsmt uid timeout inode
+        if (std::sscanf(line, " %*s %8lx:%4x %8lx:%4x %*s %*s %*s %*s %*s %*s %lu", &la, &lp, &ra, &rp, &inode) != 5)
+            continue;
+        if (la == from.s_addr && lp == from_port && ra == to.s_addr && rp == to_port) {
+            found = inode;
+            break;
+        }
     }
-    return std::nullopt;
+    std::fclose(table);
+    return found;
 }
 
 // The process group of `pid`, from /proc/PID/stat (the field after the
 // parenthesised command name, which may itself hold spaces or parentheses).
 pid_t group_of(const std::string& pid) {
-    std::ifstream stat("/proc/" + pid + "/stat");
-    std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
-    const auto close = text.rfind(')');
-    if (close == std::string::npos) return -1;
-    std::istringstream rest(text.substr(close + 1));
-    std::string state;
+    // One open and one read: the whole machine's processes are read this way.
+    const std::string path = "/proc/" + pid + "/stat";
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return -1;
+    char text[1024];
+    const ssize_t n = ::read(fd, text, sizeof text - 1);
+    ::close(fd);
+    if (n <= 0) return -1;
+    text[n] = '\0';
+    const char* close = std::strrchr(text, ')');
+    if (!close) return -1;
+    char state = 0;
     long ppid = 0, pgrp = -1;
-    rest >> state >> ppid >> pgrp;
+    if (std::sscanf(close + 1, " %c %ld %ld", &state, &ppid, &pgrp) != 3) return -1;
     return static_cast<pid_t>(pgrp);
 }
 
@@ -82,6 +84,27 @@ bool holds_inode(const std::string& pid, const std::string& target) {
     return found;
 }
 
+// `pid` or one of its descendants in group `pgid` holds `target`
+// (depth-limited: a device's processes are a few levels below the keeper).
+bool descendant_holds(const std::string& pid, pid_t pgid, const std::string& target, int depth) {
+    if (depth > 8) return false;
+    if (group_of(pid) == pgid && holds_inode(pid, target)) return true;
+    const std::string tasks = "/proc/" + pid + "/task";
+    DIR* dir = ::opendir(tasks.c_str());
+    if (!dir) return false;
+    std::vector<std::string> children;
+    while (dirent* entry = ::readdir(dir)) {
+        if (entry->d_name[0] == '.') continue;
+        std::ifstream list(tasks + "/" + entry->d_name + "/children");
+        std::string child;
+        while (list >> child) children.push_back(child);
+    }
+    ::closedir(dir);
+    for (const std::string& child : children)
+        if (descendant_holds(child, pgid, target, depth + 1)) return true;
+    return false;
+}
+
 }  // namespace
 
 std::optional<bool> peer_in_process_group(const std::string& peer_ip, unsigned short peer_port,
@@ -94,6 +117,10 @@ std::optional<bool> peer_in_process_group(const std::string& peer_ip, unsigned s
     if (!inode) return std::nullopt;  // gone already, or no table: cannot tell
     if (*inode == 0) return false;    // an orphaned socket belongs to nobody
     const std::string target = "socket:[" + std::to_string(*inode) + "]";
+    // First the group leader and its descendants (/proc/PID/task/TID/children):
+    // a device is the keeper's child or grandchild, so this finds it
+    // without reading every process of the machine.
+    if (descendant_holds(std::to_string(pgid), pgid, target, 0)) return true;
     DIR* proc = ::opendir("/proc");
     if (!proc) return std::nullopt;
     bool found = false;

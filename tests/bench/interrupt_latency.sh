@@ -38,6 +38,7 @@ n=$(wc -l < "$tmp/lat")
 in_history=$(grep -c '"kind":"exog","term":"tick"' "$tmp/trace.jsonl" || true)
 if [ "$n" -eq 0 ]; then echo "interrupt bench: no interrupts recorded" >&2; cat "$tmp/log" >&2; exit 1; fi
 sed -n 's/.*"kind":"interrupt".*"queued_after_us":\([0-9.]*\).*/\1/p' "$tmp/trace.jsonl" | sort -n > "$tmp/queued"
+sed -n 's/.*"kind":"interrupt".*"signal_after_us":\([0-9.]*\).*/\1/p' "$tmp/trace.jsonl" | sort -n > "$tmp/signal"
 sed -n 's/.*"kind":"interrupt".*"in_history_after_us":\([0-9.]*\).*/\1/p' "$tmp/trace.jsonl" | sort -n > "$tmp/history"
 pick() { sed -n "$(( ($1 * n + 99) / 100 ))p" "${2:-$tmp/lat}"; }
 echo "interrupt_events_sent: $events events"
@@ -51,5 +52,7 @@ echo "interrupt_latency_us_max: $(tail -1 "$tmp/lat") us"
 # read to queued, the check included); the event is in the history
 # interrupt_in_history_us after it was read.
 echo "interrupt_port_us_p50: $(pick 50 "$tmp/queued") us"
+# ... the step's signal handler threw interrupt_signal_us after it was read.
+echo "interrupt_signal_us_p50: $(pick 50 "$tmp/signal") us"
 echo "interrupt_in_history_us_p50: $(pick 50 "$tmp/history") us"
 echo "interrupt_in_history_us_p99: $(pick 99 "$tmp/history") us"
