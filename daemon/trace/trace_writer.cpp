@@ -22,6 +22,8 @@ TraceWriter::TraceWriter(const std::string& path, bool append) : path_(path), na
 }
 
 TraceWriter::~TraceWriter() {
+    // A write that fails here is logged (fail_locked); the run is over, so
+    // its failure hook is not called.
     std::function<void()> hook;
     {
         std::unique_lock<std::mutex> lock(mutex_);
@@ -34,7 +36,6 @@ TraceWriter::~TraceWriter() {
         }
         if (out_ && !buffer_.empty() && !failed_) write_locked(&hook);
     }
-    if (hook) hook();
     if (owns_) std::fclose(out_);
     else if (out_) std::fflush(out_);
 }
