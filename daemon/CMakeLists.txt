@@ -9,7 +9,8 @@ add_subdirectory(exog)
 file(GLOB INDIGOLOG_CORE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/prolog/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/cycle/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/trace/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/trace/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/journal/*.cpp)
 add_library(indigolog_core STATIC ${INDIGOLOG_CORE_SOURCES})
 target_include_directories(indigolog_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(indigolog_core PUBLIC

@@ -23,6 +23,10 @@
 #include "cycle/exog_queue.hpp"
 #include "cycle/sensing_script.hpp"
 #include "exog/exog_server.hpp"
+#include "journal/app_identity.hpp"
+#include "journal/cycle_journal.hpp"
+#include "journal/journal_reader.hpp"
+#include "journal/journal_sink.hpp"
 #include "em/environment_manager.hpp"
 #include "em/internal_device.hpp"
 #include "log/log.hpp"
@@ -53,6 +57,8 @@ struct Options {
     double action_timeout = 30;        // seconds; 0: no limit
     std::string trace_path;
     bool trace_append = false;  // --trace-append: add to the file instead of emptying it
+    std::string journal_path;   // --journal: the write-ahead journal (docs/journal.md)
+    bool resume = false;        // --resume: start from the journal
     std::string log_level = "info";
     int exog_port = -1;  // off unless given
     exog::ExogServerConfig exog_limits;
@@ -151,6 +157,15 @@ void add_options(CLI::App& app, Options& options) {
         ->group(output);
     app.add_flag("--trace-append", options.trace_append,
                  "Add to the --trace file instead of emptying it (each run begins with its start record)")
+        ->group(output);
+    CLI::Option* journal_option = app.add_option("--journal", options.journal_path,
+                   "Write-ahead journal (JSON lines, docs/journal.md): every action before it is sent and "
+                   "every port event before its ok, fdatasynced; emptied first unless --resume")
+        ->group(output);
+    app.add_flag("--resume", options.resume,
+                 "Start from the --journal FILE of a run that crashed or stopped: its steps are replayed "
+                 "(nothing sent), then the run goes on; no journal yet: a new run")
+        ->needs(journal_option)
         ->group(output);
     app.add_option("--log-level", options.log_level, "Logging on stderr: error, warn, info, debug")
         ->check(CLI::IsMember({"error", "warn", "info", "debug"}))
@@ -505,6 +520,26 @@ int run(const Options& options, const char* argv0) {
     }
 
     cycle::ExogQueue queue;
+    // Issue 15: the write-ahead journal, and --resume from it.
+    std::unique_ptr<journal::CycleJournal> run_journal;
+    std::unique_ptr<journal::JournalSink> journal_sink;
+    if (!options.journal_path.empty()) {
+        try {
+            const nlohmann::ordered_json identity = journal::application_identity(
+                options.files, options.cycle.program, options.cycle.controller);
+            std::error_code ignored;
+            const bool exists = std::filesystem::file_size(options.journal_path, ignored) > 0 && !ignored;
+            if (options.resume && !exists)
+                log::info("journal") << "no journal at " << options.journal_path << " yet: a new run";
+            run_journal = options.resume && exists
+                              ? journal::CycleJournal::resume(options.journal_path, identity, queue)
+                              : journal::CycleJournal::start(options.journal_path, identity, queue);
+            journal_sink = std::make_unique<journal::JournalSink>(*run_journal, queue);
+        } catch (const std::exception& error) {
+            log::error("journal") << "cannot " << (options.resume ? "resume: " : "start the journal: ") << error.what();
+            return kExitUsage;
+        }
+    }
     std::unique_ptr<em::EnvironmentManager> environment;
     struct ForgetEnvironment {  // before the EM goes, on every return
         ~ForgetEnvironment() { g_environment = nullptr; }
@@ -535,6 +570,7 @@ int run(const Options& options, const char* argv0) {
         return kExitFault;
     }
     cycle::Cycle cycle(*environment, *trace, queue);
+    cycle.set_journal(run_journal.get());
     cycle.on_finished([&environment] { environment->shutdown(); });
     // A trace that cannot be written ends the run (exit 3, below).
     trace->on_failure([] { stop_run("the trace cannot be written"); });
@@ -547,7 +583,8 @@ int run(const Options& options, const char* argv0) {
         config.line_burst = config.lines_per_second;
         config.port = static_cast<unsigned short>(options.exog_port);
         config.idle_timeout = std::chrono::milliseconds(static_cast<long>(options.exog_idle_timeout * 1000));
-        exog_handler = std::make_unique<cycle::ExogPortHandler>(queue, cycle, prolog::Runtime::prolog_dir());
+        em::ExogSink& port_sink = journal_sink ? static_cast<em::ExogSink&>(*journal_sink) : queue;
+        exog_handler = std::make_unique<cycle::ExogPortHandler>(port_sink, cycle, prolog::Runtime::prolog_dir());
         exog_server = std::make_unique<exog::ExogServer>(config, *exog_handler);
         try {
             exog_server->start();

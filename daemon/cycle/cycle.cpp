@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "cycle/failure_reason.hpp"
+#include "journal/cycle_journal.hpp"
 #include "log/log.hpp"
 #include "prolog/frame.hpp"
 #include "prolog/prolog_error.hpp"
@@ -86,6 +87,13 @@ RunStatus Cycle::run(const CycleOptions& options) {
         log::error("cycle") << "no step possible and the program is not final: " << reason;
     }
     absorb_accepted_at_end();
+    if (journal_) {
+        try {
+            journal_->end(to_string(status));
+        } catch (const std::exception& error) {
+            log::error("journal") << error.what();
+        }
+    }
     log::info("cycle") << "run ended: " << to_string(status) << " after " << domain_actions_
                        << " domain actions; history: " << history_length_.load() << " entries ("
                        << exogenous_entries_ << " exogenous, " << system_entries_ << " system)"
@@ -163,6 +171,7 @@ bool Cycle::iterate(RunStatus& status) {
         case StepKind::interrupted:
             return true;  // same configuration; the events enter the history next
         case StepKind::trans:
+            ++step_;
             return act(next_program, next_history);
     }
     return false;
@@ -177,10 +186,14 @@ void Cycle::roll_forward(const prolog::Predicate& condition) {
     log::debug("cycle") << "rolled the database forward";
 }
 
-bool Cycle::absorb_exogenous_events() { return absorb(queue_.take_all()); }
+bool Cycle::absorb_exogenous_events() {
+    if (journal_ && journal_->replaying()) return absorb(journal_->replay_events(step_), true);
+    return absorb(queue_.take_all());
+}
 
-bool Cycle::absorb(std::vector<em::ExogEvent> events) {
+bool Cycle::absorb(std::vector<em::ExogEvent> events, bool from_journal) {
     bool entered = false;
+    std::vector<em::ExogEvent> journaled;  // as they enter the history
     int by_program = -1;  // does the program obey requests itself? (-1: not looked at yet)
     for (em::ExogEvent& event : events) {
         if (event.kind == em::ExogEvent::Kind::request && by_program < 0)
@@ -230,13 +243,22 @@ bool Cycle::absorb(std::vector<em::ExogEvent> events) {
         prolog::put(history_, extended);
         // Port events arrive in canonical (writeq) text already.
         std::string text = event.kind == em::ExogEvent::Kind::device_code ? text_of(action) : event.text;
-        log::info("cycle") << "exogenous " << text << " from " << event.source << " entered the history";
         ++exogenous_entries_;
-        if (interrupt_to_record_) record_interrupt(event, text);
-        trace_.exog(text, event.source, event.arrived);
         note_action(text);
         entered = true;
+        if (from_journal) continue;
+        log::info("cycle") << "exogenous " << text << " from " << event.source << " entered the history";
+        if (interrupt_to_record_) record_interrupt(event, text);
+        trace_.exog(text, event.source, event.arrived);
+        if (journal_) {
+            em::ExogEvent entry;
+            entry.text = text;
+            entry.source = event.source;
+            entry.journal_id = event.journal_id;
+            journaled.push_back(std::move(entry));
+        }
     }
+    if (journal_) journal_->absorbed(step_, journaled);
     return entered;
 }
 
@@ -287,6 +309,24 @@ void Cycle::absorb_accepted_at_end() {
 }
 
 Cycle::StepKind Cycle::compute_step(term_t next_program, term_t next_history) {
+    if (journal_) {
+        seed_random_choices();
+        // A replayed step is not interrupted: what arrives meanwhile waits
+        // for the live run (the journal says what entered the history here).
+        if (journal_->replaying()) {
+            term_t final_args = PL_new_term_refs(2);
+            prolog::put(final_args, program_);
+            prolog::put(final_args + 1, history_);
+            if (final_.call(final_args)) return StepKind::final;
+            term_t trans_args = PL_new_term_refs(4);
+            prolog::put(trans_args, program_);
+            prolog::put(trans_args + 1, history_);
+            if (!trans_.call(trans_args)) return StepKind::failed;
+            prolog::put(next_program, trans_args + 2);
+            prolog::put(next_history, trans_args + 3);
+            return StepKind::trans;
+        }
+    }
     if (!queue_.begin_step(interrupt_)) return StepKind::interrupted;  // absorb them first
     struct Watched {  // the watcher reports a step thinking for long
         LongStepWatch& watch;
@@ -356,6 +396,8 @@ bool Cycle::act(term_t next_program, term_t next_history) {
     }
     if (is("break_exec", 0) || is("pause_exec", 0)) {
         drop_from_history(history_, "pause", history_);
+        // The resume that ended it is not journaled: a replay does not pause.
+        if (journal_ && journal_->replaying()) return true;
         log::info("cycle") << "paused by the program; resume on the exogenous port";
         paused_ = true;
         return true;
@@ -371,6 +413,7 @@ bool Cycle::act(term_t next_program, term_t next_history) {
         !call_with(application_action_, action)) {
         std::string text = text_of(action);
         trace_.system(text);
+        if (journal_ && !journal_->replaying()) journal_->system(step_, text);
         ++system_entries_;
         note_action(text);
         prolog::put(program_, next_program);
@@ -378,13 +421,13 @@ bool Cycle::act(term_t next_program, term_t next_history) {
         return true;
     }
     term_t after_action = PL_new_term_ref();
-    execute_domain_action(action, next_history, after_action);
+    if (!execute_domain_action(action, next_history, after_action)) return true;  // not executed: step again
     prolog::put(program_, next_program);
     prolog::put(history_, after_action);
     return true;
 }
 
-void Cycle::execute_domain_action(term_t action, term_t history_with_action, term_t next_history) {
+em::ActionOrder Cycle::order_for(term_t action) {
     term_t route = PL_new_term_refs(3);
     prolog::put(route, action);
     if (!action_route_.call(route)) throw PrologError("no route for action " + text_of(action));
@@ -399,8 +442,29 @@ void Cycle::execute_domain_action(term_t action, term_t history_with_action, ter
     // dearest part of routing).
     order.code = PL_compare(route + 2, action) == 0 ? order.action : text_of(route + 2);
     order.sensing = sensing_.call(sensing_args);
+    return order;
+}
 
-    em::ActionOutcome result = executor_.execute(order);
+bool Cycle::execute_domain_action(term_t action, term_t history_with_action, term_t next_history) {
+    const em::ActionOrder order = order_for(action);
+    em::ActionOutcome result;
+    bool quiet = false;  // replayed: logged and traced before the crash
+    if (journal_ && journal_->replaying()) {
+        const journal::ReplayedAction replayed = journal_->replay_action(step_, order.action);
+        if (replayed.has_outcome) {
+            if (replayed.dropped) return false;
+            result.device = replayed.device;
+            result.outcome = replayed.outcome;
+            quiet = true;
+        } else if (!resolve_uncertain(order, result)) {
+            return false;
+        }
+    } else {
+        // Journaled (durable) before it is sent; its outcome after.
+        if (journal_) journal_->before_action(step_, order);
+        result = executor_.execute(order);
+        if (journal_) journal_->after_action(step_, order.action, result.outcome);
+    }
     note_action(order.action);
     ++domain_actions_;
 
@@ -416,9 +480,11 @@ void Cycle::execute_domain_action(term_t action, term_t history_with_action, ter
         }
     }
     if (outcome == "failed") {
-        log::warn("cycle") << "action " << result.number << " " << order.action << " failed ("
-                           << result.device << ")";
-        trace_.action(order.action, result.device, result.number, std::string("failed"));
+        if (!quiet) {
+            log::warn("cycle") << "action " << result.number << " " << order.action << " failed ("
+                               << result.device << ")";
+            trace_.action(order.action, result.device, result.number, std::string("failed"));
+        }
         // As the manual says: failed(A) and then abort enter the history; the
         // program's system interrupts decide what to do.
         term_t failed = PL_new_term_ref();
@@ -432,29 +498,33 @@ void Cycle::execute_domain_action(term_t action, term_t history_with_action, ter
         auto now = std::chrono::system_clock::now();
         for (term_t exog : {failed, abort}) {
             std::string text = text_of(exog);
-            log::info("cycle") << "exogenous " << text << " from internal entered the history";
             ++exogenous_entries_;
-            trace_.exog(text, "internal", now);
             note_action(text);
+            if (quiet) continue;
+            log::info("cycle") << "exogenous " << text << " from internal entered the history";
+            trace_.exog(text, "internal", now);
         }
-        return;
+        return true;
     }
     if (!order.sensing) {
+        prolog::put(next_history, history_with_action);
+        if (quiet) return true;
         log::info("cycle") << "action " << result.number << ": " << order.action << " ["
                            << result.device << "]";
         trace_.action(order.action, result.device, result.number, std::nullopt);
-        prolog::put(next_history, history_with_action);
         pause_after_action();
-        return;
+        return true;
     }
     term_t translate = PL_new_term_refs(3);
     prolog::put(translate, action);
     prolog::put(translate + 1, value);
     if (!sensing_value_.call(translate)) prolog::put(translate + 2, value);
     std::string reading = text_of(translate + 2);
-    log::info("cycle") << "action " << result.number << ": " << order.action << " -> " << reading
-                       << " [" << result.device << "]";
-    trace_.action(order.action, result.device, result.number, reading);
+    if (!quiet) {
+        log::info("cycle") << "action " << result.number << ": " << order.action << " -> " << reading
+                           << " [" << result.device << "]";
+        trace_.action(order.action, result.device, result.number, reading);
+    }
     term_t sensed = PL_new_term_refs(4);
     prolog::put(sensed, action);
     prolog::put(sensed + 1, history_with_action);
@@ -462,7 +532,62 @@ void Cycle::execute_domain_action(term_t action, term_t history_with_action, ter
     if (!handle_sensing_.call(sensed))
         throw PrologError("handle_sensing/4 failed for " + order.action + " = " + reading);
     prolog::put(next_history, sensed + 3);
-    pause_after_action();
+    if (!quiet) pause_after_action();
+    return true;
+}
+
+bool Cycle::resolve_uncertain(const em::ActionOrder& order, em::ActionOutcome& result) {
+    log::warn("journal") << "action " << order.action << " was sent to " << order.device
+                         << " before the crash, and its outcome never journaled";
+    std::string resolution;
+    bool executed = true;
+    Frame frame;
+    term_t probe_args = PL_new_term_refs(2);
+    term_t has_probe = PL_new_term_ref();
+    prolog::parse_term("user:journal_recover/2", has_probe);
+    if (order.sensing) {
+        // Sensing asks again: the world's answer now is as good as the lost one.
+        resolution = "re-sensed";
+        result = executor_.execute(order);
+    } else if (current_predicate_.call(has_probe) &&
+               (prolog::parse_term(order.action, probe_args), journal_recover_.call(probe_args))) {
+        // The domain's probe (a sensing action) tells whether it happened.
+        em::ActionOrder probe = order_for(probe_args + 1);
+        probe.sensing = true;
+        const em::ActionOutcome asked = executor_.execute(probe);
+        log::info("journal") << "asked " << probe.action << " on " << asked.device << ": " << asked.outcome;
+        if (asked.outcome == "no") {
+            resolution = "not executed";
+            executed = false;
+        } else if (asked.failed()) {
+            resolution = "failed";
+            result.outcome = "failed";
+        } else {
+            resolution = "executed";
+            result.outcome = "ok";
+        }
+        result.device = order.device;
+    } else {
+        resolution = "failed";
+        result.device = order.device;
+        result.outcome = "failed";
+    }
+    log::warn("journal") << "uncertain action " << order.action << ": " << resolution;
+    trace_.record("uncertain", {{"term", order.action}, {"device", order.device}, {"resolution", resolution}});
+    if (executed) journal_->after_action(step_, order.action, result.outcome);
+    else journal_->after_action(step_, order.action, "no", true);
+    return executed;
+}
+
+void Cycle::seed_random_choices() {
+    // Seeded per step, not once: a step aborted by an event and computed
+    // again chooses the same, and the replay needs no record of the draws.
+    static const functor_t seed = PL_new_functor(PL_new_atom("seed"), 1);
+    Frame frame;
+    term_t args = PL_new_term_refs(1);
+    if (!PL_unify_term(args, PL_FUNCTOR, seed, PL_INT64, static_cast<int64_t>(journal_->seed() + step_)))
+        throw PrologError("out of stack");
+    set_random_.call(args);
 }
 
 void Cycle::pause_after_action() {
@@ -516,6 +641,11 @@ void Cycle::record_interrupt(const em::ExogEvent& cause, const std::string& text
 void Cycle::wait_for_exogenous_event() {
     // Idle time: a good moment for an optional roll forward.
     roll_forward(can_roll_);
+    // Replayed: the journal has what ended the wait (nothing, when it
+    // ended without an event: a halt, a stop).
+    if (journal_ && journal_->replaying()) {
+        if (absorb_exogenous_events() || journal_->replaying()) return;
+    }
     if (queue_.size() == 0) {
         log::info("cycle") << "waiting for an exogenous action";
         if (!can_be_woken_)

@@ -22,6 +22,10 @@
 #include "prolog/step_interrupt.hpp"
 #include "trace/trace_writer.hpp"
 
+namespace indigologd::journal {
+class CycleJournal;
+}
+
 namespace indigologd::cycle {
 
 struct CycleOptions {
@@ -50,6 +54,10 @@ public:
     // process): when nothing can, a wait is said to be endless (a warning).
     void set_can_be_woken(bool can) { can_be_woken_ = can; }
 
+    // --journal (docs/journal.md): what happens is journaled, and a resumed
+    // journal is replayed first. Before run().
+    void set_journal(journal::CycleJournal* journal) { journal_ = journal; }
+
     void pause() override;
     void resume() override;
     CycleStatus status() const override;
@@ -63,14 +71,22 @@ private:
     // Pending events into the history (a debug request is served instead);
     // true when something entered the history.
     bool absorb_exogenous_events();
-    bool absorb(std::vector<em::ExogEvent> events);
+    // from_journal: replayed events, already journaled, neither logged nor traced again.
+    bool absorb(std::vector<em::ExogEvent> events, bool from_journal = false);
     void absorb_accepted_at_end();
     // The program (or what it will become) has the system interrupts of
     // prioritized_interrupts/1, so it obeys halt, abort and debug itself.
     static bool has_system_interrupts(term_t program);
     StepKind compute_step(term_t next_program, term_t next_history);
     bool act(term_t next_program, term_t next_history);
-    void execute_domain_action(term_t action, term_t history_with_action, term_t next_history);
+    // False when the action turned out not executed after a crash (--resume):
+    // the step did not happen.
+    bool execute_domain_action(term_t action, term_t history_with_action, term_t next_history);
+    em::ActionOrder order_for(term_t action);
+    // --resume: the action was sent before the crash, its outcome never
+    // journaled (docs/journal.md). False: it was not executed.
+    bool resolve_uncertain(const em::ActionOrder& order, em::ActionOutcome& result);
+    void seed_random_choices();
     // as_given: the --program text when there is one; else proc(main, _).
     void start_main_program(bool as_given);
     void note_interrupt();
@@ -116,6 +132,8 @@ private:
     LongStepWatch step_watch_;
     mutable std::mutex recent_mutex_;
     std::deque<std::string> recent_actions_;
+    journal::CycleJournal* journal_ = nullptr;
+    long step_ = 0;  // transitions made since the run's start: the journal's clock
 
     const prolog::Predicate final_{"transfinal", "final", 2};
     const prolog::Predicate trans_{"transfinal", "trans", 4};
@@ -138,6 +156,9 @@ private:
     const prolog::Predicate action_route_{"execution_info", "action_route", 3};
     const prolog::Predicate sensing_value_{"execution_info", "sensing_value", 3};
     const prolog::Predicate exog_from_code_{"execution_info", "exog_from_code", 2};
+    const prolog::Predicate set_random_{"system", "set_random", 1};
+    const prolog::Predicate current_predicate_{"system", "current_predicate", 1};
+    const prolog::Predicate journal_recover_{"user", "journal_recover", 2};
 };
 
 }  // namespace indigologd::cycle

@@ -21,6 +21,10 @@ struct ExogEvent {
     // Set by the sink when the event is queued (checked, translated): what
     // happened before it is the reader's part of the interrupt latency.
     std::chrono::steady_clock::time_point queued{};
+    // The seq of its record in the write-ahead journal (--journal), 0 when
+    // it has none: the cycle tells the journal which accepted event entered
+    // the history.
+    long journal_id = 0;
 };
 
 class ExogSink {

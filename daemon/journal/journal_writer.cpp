@@ -1,0 +1,132 @@
+#include "journal/journal_writer.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+
+namespace indigologd::journal {
+
+namespace {
+
+void write_fd(int fd, const std::string& data) {
+    const char* p = data.data();
+    std::size_t left = data.size();
+    while (left > 0) {
+        const ssize_t n = ::write(fd, p, left);
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            throw std::system_error(errno, std::generic_category());
+        }
+        p += n;
+        left -= static_cast<std::size_t>(n);
+    }
+}
+
+// The rename is durable only once the directory entry is.
+void sync_directory(const std::string& path) {
+    std::string dir = std::filesystem::path(path).parent_path().string();
+    if (dir.empty()) dir = ".";
+    const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
+    if (fd < 0) return;  // not fatal: the data itself is synced
+    ::fsync(fd);
+    ::close(fd);
+}
+
+}  // namespace
+
+std::string JournalWriter::line_of(long seq, const std::string& kind, const nlohmann::ordered_json& fields) {
+    nlohmann::ordered_json line = {{"seq", seq}, {"kind", kind}};
+    for (const auto& [key, value] : fields.items()) line[key] = value;
+    // Term texts come from Prolog and the network: a bad byte must not stop the journal.
+    return line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+JournalWriter::JournalWriter(const std::string& path, const std::vector<std::string>& lines, long next_seq)
+    : path_(path), next_seq_(next_seq), appended_(next_seq - 1), synced_(next_seq - 1) {
+    const std::string tmp = path + ".tmp";
+    int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0) throw std::runtime_error("cannot open the journal " + tmp + ": " + std::strerror(errno));
+    try {
+        std::string data;
+        for (const std::string& line : lines) data += line + '\n';
+        write_fd(fd, data);
+        if (::fdatasync(fd) != 0) throw std::system_error(errno, std::generic_category());
+    } catch (const std::system_error& error) {
+        ::close(fd);
+        throw std::runtime_error("cannot write the journal " + tmp + ": " + error.code().message());
+    }
+    ::close(fd);
+    if (::rename(tmp.c_str(), path.c_str()) != 0)
+        throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + std::strerror(errno));
+    sync_directory(path);
+    fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+    if (fd_ < 0) throw std::runtime_error("cannot open the journal " + path + ": " + std::strerror(errno));
+}
+
+JournalWriter::~JournalWriter() {
+    try {
+        sync(appended_);
+    } catch (const std::exception&) {
+        // Already reported by the call that met the failure.
+    }
+    if (fd_ >= 0) ::close(fd_);
+}
+
+long JournalWriter::append(const std::string& kind, const nlohmann::ordered_json& fields) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!failure_.empty()) throw std::runtime_error(failure_);
+    const long seq = next_seq_++;
+    buffer_ += line_of(seq, kind, fields);
+    buffer_ += '\n';
+    appended_ = seq;
+    return seq;
+}
+
+void JournalWriter::sync(long seq) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (synced_ < seq) {
+        if (!failure_.empty()) throw std::runtime_error(failure_);
+        if (syncing_) {
+            // Another thread is syncing: what it covers may include `seq`.
+            synced_changed_.wait(lock);
+            continue;
+        }
+        // This thread leads: it writes everything appended so far, so the
+        // threads that wait meanwhile share its fdatasync.
+        syncing_ = true;
+        std::string data;
+        data.swap(buffer_);
+        const long target = appended_;
+        lock.unlock();
+        int error = 0;
+        try {
+            write_fd(fd_, data);
+            if (::fdatasync(fd_) != 0) error = errno;
+        } catch (const std::system_error& e) {
+            error = e.code().value();
+        }
+        lock.lock();
+        syncing_ = false;
+        ++syncs_;
+        if (error) failure_ = "cannot write the journal " + path_ + ": " + std::strerror(error);
+        else synced_ = target;
+        synced_changed_.notify_all();
+    }
+}
+
+long JournalWriter::append_durable(const std::string& kind, const nlohmann::ordered_json& fields) {
+    const long seq = append(kind, fields);
+    sync(seq);
+    return seq;
+}
+
+long JournalWriter::syncs() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return syncs_;
+}
+
+}  // namespace indigologd::journal
