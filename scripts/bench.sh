@@ -43,6 +43,8 @@ run() {  # NAME COMMAND...
 }
 
 run step build/tests/bench/step_bench
+# journal_step_us (the same loop with --journal, fdatasync per action) and resume_ms_100k.
+run journal build/tests/bench/journal_bench
 [ -x build/tests/bench/em_roundtrip_bench ] && run em build/tests/bench/em_roundtrip_bench
 [ -x build/tests/bench/exog_ingest_bench ] && run exog build/tests/bench/exog_ingest_bench
 [ -f tests/bench/exog_ingest_daemon.sh ] && run exog_daemon bash tests/bench/exog_ingest_daemon.sh

@@ -582,12 +582,14 @@ bool Cycle::resolve_uncertain(const em::ActionOrder& order, em::ActionOutcome& r
 void Cycle::seed_random_choices() {
     // Seeded per step, not once: a step aborted by an event and computed
     // again chooses the same, and the replay needs no record of the draws.
-    static const functor_t seed = PL_new_functor(PL_new_atom("seed"), 1);
+    // The generator is seeded by the step's first random choice
+    // (transfinal's reseed_random/0): seeding is dear, most steps draw nothing.
     Frame frame;
-    term_t args = PL_new_term_refs(1);
-    if (!PL_unify_term(args, PL_FUNCTOR, seed, PL_INT64, static_cast<int64_t>(journal_->seed() + step_)))
+    term_t args = PL_new_term_refs(2);
+    if (!PL_put_atom_chars(args, "transfinal_step_seed") ||
+        !PL_put_int64(args + 1, static_cast<int64_t>(journal_->seed() + step_)))
         throw PrologError("out of stack");
-    set_random_.call(args);
+    nb_setval_.call(args);
 }
 
 void Cycle::pause_after_action() {

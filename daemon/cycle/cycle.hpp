@@ -156,7 +156,7 @@ private:
     const prolog::Predicate action_route_{"execution_info", "action_route", 3};
     const prolog::Predicate sensing_value_{"execution_info", "sensing_value", 3};
     const prolog::Predicate exog_from_code_{"execution_info", "exog_from_code", 2};
-    const prolog::Predicate set_random_{"system", "set_random", 1};
+    const prolog::Predicate nb_setval_{"system", "nb_setval", 2};
     const prolog::Predicate current_predicate_{"system", "current_predicate", 1};
     const prolog::Predicate journal_recover_{"user", "journal_recover", 2};
 };

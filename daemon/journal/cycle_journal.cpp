@@ -62,7 +62,8 @@ std::unique_ptr<CycleJournal> CycleJournal::resume(const std::string& path, cons
     std::map<long, em::ExogEvent> accepted;  // by id, in order
     std::vector<std::string> kept{contents.header.dump()};
     std::map<long, std::size_t> open_action;  // step -> entry of its action, awaiting an outcome
-    for (const nlohmann::ordered_json& record : contents.records) {
+    for (std::size_t i = 0; i < contents.records.size(); ++i) {
+        const nlohmann::ordered_json& record = contents.records[i];
         const std::string kind = record.value("kind", std::string());
         const long step = record.value("step", 0L);
         if (kind == "exog") {
@@ -91,7 +92,7 @@ std::unique_ptr<CycleJournal> CycleJournal::resume(const std::string& path, cons
         }
         // Everything but the port events already in the history is kept:
         // those are in their absorb record.
-        if (kind != "exog") kept.push_back(record.dump());
+        if (kind != "exog") kept.push_back(std::move(contents.lines[i]));
     }
     for (auto& [id, event] : accepted) {
         if (absorbed_ids.count(id)) continue;

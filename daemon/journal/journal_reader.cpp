@@ -59,6 +59,7 @@ JournalContents read_journal(const std::string& path) {
             contents.header = std::move(record);
         } else {
             contents.records.push_back(std::move(record));
+            contents.lines.push_back(line);
         }
     }
     if (contents.header.is_null()) throw JournalError("the journal " + path + " is empty");

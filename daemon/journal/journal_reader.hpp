@@ -19,6 +19,7 @@ struct JournalError : std::runtime_error {
 struct JournalContents {
     nlohmann::ordered_json header;                // the first record, kind "header"
     std::vector<nlohmann::ordered_json> records;  // every later record, in order
+    std::vector<std::string> lines;               // their text, as written
     bool torn = false;        // a torn last line was dropped
     std::string torn_excerpt; // its first characters, for the log
     long last_seq = 0;        // seq of the last record read

@@ -51,7 +51,8 @@ trans_c(iconc(E), H, conc(E1, iconc(E)), H1) :-
 final_c(iconc(_), _).
 
 trans_c(rconc(E1, E2), H, E, H1) :-
-    (   random(2) =:= 0
+    (   reseed_random,
+        random(2) =:= 0
     ->  trans_c(conc(E1, E2), H, E, H1)
     ;   trans_c(conc(E2, E1), H, E, H1)
     ).
@@ -61,6 +62,7 @@ final_c(rconc(E1, E2), H) :-
 
 trans_c(rconc(L), H, rconc(L1), H1) :-
     must_be(list, L),
+    reseed_random,
     random_permutation(L, Perm),
     member(Ei, Perm),
     trans(Ei, H, Ei1, H1),

@@ -193,6 +193,7 @@ bind(V, E, E1) :-
 bind_in(r(V), D, E, E1) :-
     !,
     getdomain(D, L),
+    reseed_random,
     random_permutation(L, L1),
     subv(V, X, E, E1),
     member(X, L1).
@@ -223,4 +224,5 @@ instances([X|Xs], V, E, [Ex|Exs]) :-
     instances(Xs, V, E, Exs).
 
 random_order(L, L1) :-
+    reseed_random,
     random_permutation(L, L1).

@@ -40,6 +40,22 @@ stops the run with its name instead of failing a branch silently.
 
 :- discontiguous trans_c/4, final_c/2, construct/1.
 
+%   reseed_random is det.
+%
+%   With a journal (--journal, docs/journal.md) the cycle names the seed of
+%   each step (nb_setval(transfinal_step_seed, Seed)); the step's first
+%   random choice seeds the generator with it, so that a replayed step
+%   (and a step computed again after an interrupting event) chooses as the
+%   first time did. Seeding costs about half a millisecond: only steps that
+%   choose at random pay it. Without a journal: the generator as it is.
+reseed_random :-
+    (   nb_current(transfinal_step_seed, Seed),
+        integer(Seed)
+    ->  nb_setval(transfinal_step_seed, seeded),
+        set_random(seed(Seed))
+    ;   true
+    ).
+
 :- include(golog).
 :- include(congolog).
 :- include(search).

@@ -1,0 +1,174 @@
+// journal_step_us: median microseconds per cycle step with --journal on,
+// the loop of step_bench (10 fluents, internal device) once the history
+// holds 10 000 actions, against the same loop without the journal in the
+// same process (journal_baseline_step_us, journal_step_ratio). The journal
+// is written on the build directory's disk: fdatasync is real work there.
+//
+// resume_ms_100k: milliseconds from reading a journal of 100 000 actions to
+// the first live action (the whole replay). The journal is the loop's own,
+// extended to 100k steps by the pattern the run with the journal wrote.
+//
+// journal_step_us_tmpfs: the same loop with the journal on /dev/shm, where
+// fdatasync costs nothing: what the journal costs apart from the disk.
+#include <SWI-Prolog.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "cycle/cycle.hpp"
+#include "cycle/exog_queue.hpp"
+#include "em/internal_device.hpp"
+#include "journal/app_identity.hpp"
+#include "journal/cycle_journal.hpp"
+#include "journal/journal_reader.hpp"
+#include "journal/journal_writer.hpp"
+#include "log/log.hpp"
+#include "prolog/runtime.hpp"
+#include "trace/trace_writer.hpp"
+
+using namespace indigologd;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+constexpr long kWindow = 200;
+// JOURNAL_BENCH_MARK, JOURNAL_BENCH_RESUME: smaller runs when looking into it.
+long setting(const char* name, long otherwise) {
+    const char* value = std::getenv(name);
+    return value ? std::atol(value) : otherwise;
+}
+const long kMark = setting("JOURNAL_BENCH_MARK", 10000);
+const long kResumeActions = setting("JOURNAL_BENCH_RESUME", 100000);
+
+// Stamps every execution; stops the run after `total` of them.
+class StampingDevice : public em::ActionExecutor {
+public:
+    explicit StampingDevice(long total) : total_(total) { stamps_.reserve(total + 1); }
+    void stop_with(cycle::Cycle* cycle) { cycle_ = cycle; }
+    em::ActionOutcome execute(const em::ActionOrder& order) override {
+        stamps_.push_back(Clock::now());
+        if (static_cast<long>(stamps_.size()) >= total_ && cycle_) cycle_->request_stop();
+        return device_.execute(order);
+    }
+    double median_us(long from) const {
+        std::vector<double> steps;
+        for (long i = from; i < from + kWindow && i + 1 < static_cast<long>(stamps_.size()); ++i)
+            steps.push_back(std::chrono::duration<double, std::micro>(stamps_[i + 1] - stamps_[i]).count());
+        if (steps.empty()) return -1;
+        std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
+        return steps[steps.size() / 2];
+    }
+    const std::vector<Clock::time_point>& stamps() const { return stamps_; }
+
+private:
+    long total_;
+    cycle::Cycle* cycle_ = nullptr;
+    em::InternalDevice device_;
+    std::vector<Clock::time_point> stamps_;
+};
+
+double run_loop(journal::CycleJournal* journal, cycle::ExogQueue& queue) {
+    StampingDevice device(kMark + kWindow + 2);
+    trace::TraceWriter no_trace("");
+    cycle::Cycle cycle(device, no_trace, queue);
+    cycle.set_journal(journal);
+    device.stop_with(&cycle);
+    cycle.run({});
+    return device.median_us(kMark);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    log::set_level(std::getenv("JOURNAL_BENCH_LOG") ? log::Level::info : log::Level::warn);
+    const std::string domain = argc > 1 ? argv[1] : std::string(TEST_SOURCE_DIR) + "/tests/bench/step_domain.pl";
+    const std::string dir = std::string(TEST_BINARY_DIR) + "/journal_bench";
+    std::filesystem::create_directories(dir);
+    const std::string path = dir + "/run.journal";
+    prolog::Runtime::initialize(argv[0]);
+    prolog::Runtime::load_user_files({domain});
+    const nlohmann::ordered_json identity = journal::application_identity({domain}, "", "");
+
+    double baseline = 0, journaled = 0;
+    {
+        cycle::ExogQueue queue;
+        baseline = run_loop(nullptr, queue);
+    }
+    {
+        cycle::ExogQueue queue;
+        auto journal = journal::CycleJournal::start(path, identity, queue);
+        journaled = run_loop(journal.get(), queue);
+    }
+    std::printf("journal_baseline_step_us: %.2f us\n", baseline);
+    std::printf("journal_step_us: %.2f us\n", journaled);
+    std::printf("journal_step_ratio: %.2f ratio\n", journaled / baseline);
+    // The same on tmpfs, where fdatasync costs nothing: the journal's own
+    // work per step, apart from the disk's.
+    if (std::filesystem::is_directory("/dev/shm")) {
+        const std::string shm = "/dev/shm/indigologd_journal_bench." + std::to_string(getpid());
+        cycle::ExogQueue queue;
+        auto journal = journal::CycleJournal::start(shm, identity, queue);
+        const double on_shm = run_loop(journal.get(), queue);
+        journal.reset();
+        std::filesystem::remove(shm);
+        std::printf("journal_step_us_tmpfs: %.2f us\n", on_shm);
+        std::printf("journal_step_ratio_tmpfs: %.2f ratio\n", on_shm / baseline);
+    }
+
+    // The run's own journal says which action each step took; the 100k
+    // journal goes on with the same period.
+    journal::JournalContents contents = journal::read_journal(path);
+    std::vector<std::string> period;
+    for (const auto& record : contents.records) {
+        if (record.value("kind", "") != "action") continue;
+        if (record.value("step", 0L) != static_cast<long>(period.size()) + 1) break;
+        period.push_back(record.value("term", ""));
+        if (period.size() == 10) break;
+    }
+    if (period.size() != 10) {
+        std::fprintf(stderr, "unexpected journal: no period of 10 actions\n");
+        return 1;
+    }
+    std::vector<std::string> lines{contents.header.dump()};
+    long seq = 2;
+    for (long step = 1; step <= kResumeActions; ++step) {
+        const std::string& term = period[(step - 1) % period.size()];
+        lines.push_back(journal::JournalWriter::line_of(
+            seq++, "action", {{"step", step}, {"term", term}, {"device", "internal"}, {"sensing", false}}));
+        lines.push_back(journal::JournalWriter::line_of(
+            seq++, "outcome", {{"step", step}, {"term", term}, {"outcome", "ok"}}));
+    }
+    { journal::JournalWriter write(path, lines, seq); }
+
+    cycle::ExogQueue queue;
+    StampingDevice device(1);  // the first live action ends the run
+    trace::TraceWriter no_trace("");
+    cycle::Cycle cycle(device, no_trace, queue);
+    device.stop_with(&cycle);
+    const Clock::time_point started = Clock::now();
+    const std::clock_t cpu_started = std::clock();
+    auto journal = journal::CycleJournal::resume(path, identity, queue);
+    cycle.set_journal(journal.get());
+    cycle.run({});
+    if (device.stamps().empty() || journal->replayed_actions() != kResumeActions) {
+        std::fprintf(stderr, "the resume replayed %ld actions, expected %ld\n", journal->replayed_actions(),
+                     kResumeActions);
+        return 1;
+    }
+    std::printf("resume_ms_100k: %.1f ms\n",
+                std::chrono::duration<double, std::milli>(device.stamps().front() - started).count());
+    // CPU time too: machines here are shared, and wall time shows it.
+    std::printf("resume_cpu_ms_100k: %.1f ms\n", 1000.0 * (std::clock() - cpu_started) / CLOCKS_PER_SEC);
+    std::filesystem::remove_all(dir);
+    PL_cleanup(0);
+    return 0;
+}
