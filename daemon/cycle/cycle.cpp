@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "cycle/failure_reason.hpp"
+#include "em/internal_device.hpp"
 #include "journal/cycle_journal.hpp"
 #include "log/log.hpp"
 #include "prolog/frame.hpp"
@@ -545,7 +546,11 @@ bool Cycle::resolve_uncertain(const em::ActionOrder& order, em::ActionOutcome& r
     term_t probe_args = PL_new_term_refs(2);
     term_t has_probe = PL_new_term_ref();
     prolog::parse_term("user:journal_recover/2", has_probe);
-    if (order.sensing) {
+    if (order.device == em::InternalDevice::kName) {
+        // Nothing left the daemon: doing it again is doing it once.
+        resolution = "not executed";
+        executed = false;
+    } else if (order.sensing) {
         // Sensing asks again: the world's answer now is as good as the lost one.
         resolution = "re-sensed";
         result = executor_.execute(order);

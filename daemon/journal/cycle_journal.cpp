@@ -5,6 +5,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "em/internal_device.hpp"
 #include "journal/app_identity.hpp"
 #include "journal/journal_reader.hpp"
 #include "log/log.hpp"
@@ -174,8 +175,15 @@ void CycleJournal::absorbed(long step, const std::vector<em::ExogEvent>& entered
 }
 
 void CycleJournal::before_action(long step, const em::ActionOrder& order) {
-    writer_->append_durable("action", {{"step", step}, {"term", order.action}, {"device", order.device},
-                                       {"sensing", order.sensing}});
+    const long seq = writer_->append("action", {{"step", step}, {"term", order.action}, {"device", order.device},
+                                                {"sensing", order.sensing}});
+    // An action of the internal device leaves nothing outside the daemon:
+    // lost in a crash, it is simply done again, so it waits for the next
+    // sync (a device's action, an `ok`, the end, or every kInternalBatch
+    // records, which bounds what a crash makes the resume redo).
+    if (order.device == em::InternalDevice::kName && ++unsynced_internal_ < kInternalBatch) return;
+    unsynced_internal_ = 0;
+    writer_->sync(seq);
 }
 
 void CycleJournal::after_action(long step, const std::string& term, const std::string& outcome, bool dropped) {

@@ -64,7 +64,8 @@ public:
 
     // Live hooks.
     void absorbed(long step, const std::vector<em::ExogEvent>& entered);  // texts as they entered
-    void before_action(long step, const em::ActionOrder& order);          // durable on return
+    // Durable on return for a device's action; see docs/journal.md for the internal device's.
+    void before_action(long step, const em::ActionOrder& order);
     void after_action(long step, const std::string& term, const std::string& outcome, bool dropped = false);
     void system(long step, const std::string& term);
     void end(const std::string& status);
@@ -96,6 +97,8 @@ private:
     bool replay_finished_ = true;
     std::vector<em::ExogEvent> pending_;  // answered `ok`, not in the history yet
     long replayed_actions_ = 0;
+    static constexpr int kInternalBatch = 128;
+    int unsynced_internal_ = 0;
 };
 
 }  // namespace indigologd::journal

@@ -8,6 +8,11 @@
 // the first live action (the whole replay). The journal is the loop's own,
 // extended to 100k steps by the pattern the run with the journal wrote.
 //
+// journal_sync_us: median microseconds of one durable append (write +
+// fdatasync) on the build directory's disk: what an action to a device
+// process adds to its step (the loop above runs on the internal device,
+// whose intents are synced in batches: docs/journal.md).
+//
 // journal_step_us_tmpfs: the same loop with the journal on /dev/shm, where
 // fdatasync costs nothing: what the journal costs apart from the disk.
 #include <SWI-Prolog.h>
@@ -122,6 +127,20 @@ int main(int argc, char** argv) {
         std::filesystem::remove(shm);
         std::printf("journal_step_us_tmpfs: %.2f us\n", on_shm);
         std::printf("journal_step_ratio_tmpfs: %.2f ratio\n", on_shm / baseline);
+    }
+
+    // What an action to a device process pays on top: its intent is
+    // fdatasynced before it is sent (the internal device's are batched).
+    {
+        journal::JournalWriter writer(dir + "/sync.journal", {journal::JournalWriter::line_of(1, "header", {})}, 2);
+        std::vector<double> latencies;
+        for (int i = 0; i < 200; ++i) {
+            const Clock::time_point before = Clock::now();
+            writer.append_durable("action", {{"step", i}, {"term", "inc(1)"}, {"device", "robot"}});
+            latencies.push_back(std::chrono::duration<double, std::micro>(Clock::now() - before).count());
+        }
+        std::nth_element(latencies.begin(), latencies.begin() + latencies.size() / 2, latencies.end());
+        std::printf("journal_sync_us: %.2f us\n", latencies[latencies.size() / 2]);
     }
 
     // The run's own journal says which action each step took; the 100k
