@@ -8,9 +8,15 @@ source "$(dirname "$0")/lib/journal.sh"
 
 prog='[while(count < 30, rndet(left(count), right(count))), debug_exec]'
 tag=rnd
-for _ in $(seq 4); do
+for i in $(seq 4); do
   start_run "$tag" 0.02 --program "$prog"
-  sleep "$(awk -v r=$RANDOM 'BEGIN { printf "%.3f", 0.25 + (r % 500) / 1000 }')"
+  # Once this start has executed some actions of its own: then at random.
+  for _ in $(seq 400); do
+    n=$(grep -c '' "$E2E_TMP/$tag.device" 2>/dev/null || true)
+    [ "${n:-0}" -ge $((i * 5)) ] && break
+    sleep 0.02
+  done
+  sleep "$(awk -v r=$RANDOM 'BEGIN { printf "%.3f", (r % 200) / 1000 }')"
   kill_run "$tag"
 done
 start_run "$tag" 0 --program "$prog"

@@ -1,7 +1,7 @@
 % The journal tests' domain: a counter the device steps, step(K) taking it
 % from K to K+1. After a crash the journal asks seen(K) (journal_recover/2)
 % whether step(K) reached the device. Port events note(X) are counted.
-:- discontiguous prim_action/1, poss/2, causes_val/4.
+:- discontiguous prim_fluent/1, initially/2, prim_action/1, poss/2, causes_val/4.
 
 prim_fluent(count).
 initially(count, 0).
