@@ -51,14 +51,7 @@ std::optional<unsigned long> socket_inode(in_addr from, unsigned short from_port
 // parenthesised command name, which may itself hold spaces or parentheses).
 pid_t group_of(const std::string& pid) {
     std::ifstream stat("/proc/" + pid + "/stat");
-    std::string text;
-    try {
-        text.assign(std::istreambuf_iterator<char>(stat), std::istreambuf_iterator<char>());
-    } catch (const std::ios_base::failure&) {
-        // The process exited while we read (read(2) fails with ESRCH, which
-        // libstdc++'s filebuf throws): it is in no group any more.
-        return -1;
-    }
+    std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
     const auto close = text.rfind(')');
     if (close == std::string::npos) return -1;
     std::istringstream rest(text.substr(close + 1));
