@@ -267,7 +267,17 @@ proc(risk_plan(P),
                  /* Programs */
 
 proc(face(D), while(neg(dirAgent = D), turn)).
-proc(sense_here, [smell, senseBreeze, senseGold]).
+% Sense what is not known already: no smell when the Wumpus is dead
+% (where it lies no longer matters) or the stench here is known either
+% way (every place left for it is next door, or none is); no breeze when
+% every neighbour is known to be pit-free or one known to be a pit (the
+% breeze would say nothing the risk library counts). The glitter is
+% always sensed: it marks the square visited.
+proc(sense_here, [if(or(aliveWumpus = false, kwhether(wumpus_near)), [], smell),
+                  if(kwhether(pit_next), [], senseBreeze),
+                  senseGold]).
+proc(wumpus_near, some(l, location, and(near(locAgent, l), locWumpus = l))).
+proc(pit_next, some(l, location, and(adjacent(locAgent, l), isPit(l) = true))).
 proc(explore, pi(a, [?(explore_next(a)), a])).
 proc(hunt, pi(a, [?(hunt_next(a)), a])).
 proc(gamble_walk, pi(a, [?(gamble_next(a)), a])).

@@ -23,13 +23,13 @@ the squares fall into independent groups (those linked by a common breezy
 neighbour), each enumerated on its own with pruning, so the cost is that
 of the largest group, not of the whole frontier.
 
-Wumpus: one, on a square that is not a pit, uniformly among those. The
-projector's possible values of locWumpus (the candidates the stenches and
-the arrow left) are weighed by the probability of holding no pit, which
-is the generator's coupling (the Wumpus never sits in a pit) taken square
-by square: P(Wumpus at x) is proportional to 1 - P(pit at x) over the
-candidates. (This is exact when the candidates and the constrained pit
-groups do not overlap, an approximation otherwise.)
+Wumpus: one, uniformly on the squares without a pit (not the entrance),
+as the device's generator (devices/wumpus/wumpus_world.cpp) draws it
+after the pits. The projector's possible values of locWumpus (what the
+stenches and the arrow left) are the candidates; pits and Wumpus are
+counted jointly (frontier_risks/3): a candidate is weighed by its chance
+to be pit-free, and a candidate's pit chance is lowered by its being
+one of the few places left for the Wumpus.
 
 Squares are loc(X, Y) on an N×N grid, as in wumpus.pl.
 */
@@ -59,10 +59,7 @@ risk_value(450).
 pit_probabilities(N, PPit, Breezy, KnownFree, KnownPits, Probs) :-
     sort(KnownFree, Free),
     sort(KnownPits, Pits),
-    exclude([B]>>( neighbour(N, B, L), ord_memberchk(L, Pits) ), Breezy, Open),
-    foldl(breeze_constraint(N, Free), Open, [], Cs0),
-    sort(Cs0, Cs),
-    components(Cs, Groups),
+    pit_groups(N, Breezy, Free, Pits, Groups),
     foldl(group_probabilities(PPit), Groups, [], Probs0),
     keysort(Probs0, Probs).
 
@@ -98,14 +95,20 @@ grow(Squares, Cs, Acc, Group, Rest) :-
 
 % Exact marginals of one group: enumerate the squares in order; a
 % constraint is checked as soon as its last square is assigned.
-group_probabilities(PPit, g(Squares, Cs), Probs0, Probs) :-
+group_probabilities(PPit, Group, Probs0, Probs) :-
+    group_configs(PPit, Group, Indexed, Configs),
+    foldl([W-_, Z0, Z]>>(Z is Z0 + W), Configs, 0.0, Z),
+    foldl(square_probability(Configs, Z), Indexed, Probs0, Probs).
+
+% group_configs(+PPit, +Group, -Indexed, -Configs): Indexed the group's
+% squares numbered Square-I; Configs every consistent pit configuration
+% W-Pits, Pits the indices of its pits, W its prior weight.
+group_configs(PPit, g(Squares, Cs), Indexed, Configs) :-
     length(Squares, K),
     numlist(1, K, Is),
     pairs_keys_values(Indexed, Squares, Is),
     maplist(constraint_indices(Indexed), Cs, ICs),
-    findall(W-Pits, enumerate(Is, ICs, PPit, [], 1.0, W, Pits), Configs),
-    foldl([W-_, Z0, Z]>>(Z is Z0 + W), Configs, 0.0, Z),
-    foldl(square_probability(Configs, Z), Indexed, Probs0, Probs).
+    findall(W-Pits, enumerate(Is, ICs, PPit, [], 1.0, W, Pits), Configs).
 
 constraint_indices(Indexed, C, Last-Is) :-
     maplist([S, I]>>memberchk(S-I, Indexed), C, Is0),
@@ -132,32 +135,117 @@ square_probability(Configs, Z, S-I, Probs0, [S-P|Probs0]) :-
 %   visited one that is not known to hold a pit, least risky first (by
 %   pit, then Wumpus probability). Options is unused, [] (kept for the
 %   caller's future use).
+%
+%   The probabilities are those of the pits and the Wumpus jointly, as
+%   the device's generator draws them: pits independently with the prior
+%   PPit, then the Wumpus uniformly among the squares without a pit (not
+%   the entrance). Given the percepts, a world is a pit configuration S
+%   consistent with the breezes and a Wumpus square w among the
+%   candidates C (what the stenches and the arrow left, known pits
+%   removed), w not in S; its weight is prior(S). So
+%
+%     P(Wumpus at c) = P0(c free) / M, M = sum over C of P0(c free)
+%     P(pit at x)    = E0[pit(x) * T(S)] / M, T(S) = |C \ S|
+%
+%   where P0 and E0 are the pit-only posterior (pit_probabilities/6) and
+%   M = E0[T]. A candidate in a pit is one candidate less, so a square
+%   that may hold the Wumpus is a little less likely to hold a pit than
+%   the breezes alone say. T(S) is a sum over the independent groups, so
+%   E0[pit(x) T] needs, besides each group's own enumeration, only every
+%   other group's E0 of its share of T. (The generator's 1/|free squares|
+%   for the Wumpus varies with the number of pits by under 2% a pit; it
+%   is left out.)
 frontier_risks(k(N, PPit, Visited, Breezy, KnownFree, KnownPits, WCands, Alive), Risks, []) :-
     sort(Visited, V),
     sort(KnownPits, KP),
-    pit_probabilities(N, PPit, Breezy, KnownFree, KP, PitProbs),
     sort(KnownFree, Free),
+    (   Alive == true
+    ->  sort(WCands, WC0),
+        ord_subtract(WC0, KP, WC)
+    ;   WC = []
+    ),
+    pit_groups(N, Breezy, Free, KP, Groups),
+    maplist(group_stats(PPit, WC), Groups, Stats),
+    wumpus_mass(Stats, WC, Free, PPit, M),
     findall(L, ( member(S, V), neighbour(N, S, L), \+ ord_memberchk(L, V), \+ ord_memberchk(L, KP) ), F0),
     sort(F0, Frontier),
-    (   Alive == true
-    ->  sort(WCands, WC),
-        findall(C-Wt, ( member(C, WC), pit_prob(C, PPit, Free, KP, PitProbs, PC), Wt is 1 - PC ), CW),
-        foldl([_-X, A0, A]>>(A is A0 + X), CW, 0.0, WZ)
-    ;   CW = [], WZ = 0.0
-    ),
     findall(r(PP, PW, L),
             ( member(L, Frontier),
-              pit_prob(L, PPit, Free, KP, PitProbs, PP),
-              (   WZ > 0, memberchk(L-WL, CW) -> PW is WL / WZ ; PW = 0.0 )
+              joint_risk(L, PPit, Free, WC, Stats, M, PP, PW)
             ),
             Rs0),
     msort(Rs0, Rs),
     findall(risk(L, PP, PW), member(r(PP, PW, L), Rs), Risks).
 
-pit_prob(L, _, Free, _, _, 0.0) :- ord_memberchk(L, Free), !.
-pit_prob(L, _, _, KP, _, 1.0) :- ord_memberchk(L, KP), !.
-pit_prob(L, _, _, _, Probs, P) :- memberchk(L-P, Probs), !.
-pit_prob(_, P, _, _, _, P).
+% pit_groups(+N, +Breezy, +Free, +KnownPits, -Groups): the breeze
+% constraints not explained by a known pit, in independent groups
+% g(Squares, Constraints).
+pit_groups(N, Breezy, Free, Pits, Groups) :-
+    exclude([B]>>( neighbour(N, B, L), ord_memberchk(L, Pits) ), Breezy, Open),
+    foldl(breeze_constraint(N, Free), Open, [], Cs0),
+    sort(Cs0, Cs),
+    components(Cs, Groups).
+
+% group_stats(+PPit, +Cands, +Group, -Stats): Stats is
+% st(Squares, En, Marginals), En the pit-only expectation of the number
+% of the group's Wumpus candidates without a pit, Marginals a list
+% Square-p(P0, A), P0 the pit-only marginal, A = E0[pit * n].
+group_stats(PPit, Cands, g(Squares, Cs), st(Squares, En, Ms)) :-
+    group_configs(PPit, g(Squares, Cs), Indexed, Configs),
+    include([S-_]>>ord_memberchk(S, Cands), Indexed, CIs0),
+    pairs_values(CIs0, CIs),
+    length(CIs, NC),
+    findall(W-Pits-Nf,
+            ( member(W-Pits, Configs),
+              aggregate_all(count, ( member(I, CIs), memberchk(I, Pits) ), NP),
+              Nf is NC - NP ),
+            WCs),
+    foldl([W-_-_, Z0, Z]>>(Z is Z0 + W), WCs, 0.0, Z),
+    foldl([W-_-Nf, E0, E]>>(E is E0 + W * Nf), WCs, 0.0, EZ),
+    (   Z > 0 -> En is EZ / Z ; En = 0.0 ),
+    findall(S-p(P0, A),
+            ( member(S-I, Indexed),
+              foldl([W-Pits-Nf, a(X0, Y0), a(X, Y)]>>
+                        (   memberchk(I, Pits)
+                        ->  X is X0 + W, Y is Y0 + W * Nf
+                        ;   X = X0, Y = Y0
+                        ),
+                    WCs, a(0.0, 0.0), a(ZI, AI)),
+              (   Z > 0 -> P0 is ZI / Z, A is AI / Z ; P0 = 0.0, A = 0.0 )
+            ),
+            Ms).
+
+% wumpus_mass(+Stats, +Cands, +Free, +PPit, -M): the pit-only expected
+% number of candidates without a pit.
+wumpus_mass(Stats, Cands, Free, PPit, M) :-
+    foldl([st(_, En, _), M0, M1]>>(M1 is M0 + En), Stats, 0.0, MG),
+    foldl([C, M0, M1]>>
+              (   ord_memberchk(C, Free) -> M1 is M0 + 1
+              ;   in_group(C, Stats, _) -> M1 = M0
+              ;   M1 is M0 + 1 - PPit
+              ),
+          Cands, MG, M).
+
+in_group(L, Stats, st(Sq, En, Ms)) :-
+    member(st(Sq, En, Ms), Stats),
+    ord_memberchk(L, Sq),
+    !.
+
+% joint_risk(+L, +PPit, +Free, +Cands, +Stats, +M, -PPitL, -PWumpusL)
+joint_risk(L, PPit, Free, Cands, Stats, M, PP, PW) :-
+    (   ord_memberchk(L, Free)
+    ->  P0 = 0.0, A = 0.0, En = 0.0
+    ;   in_group(L, Stats, st(_, En, Ms))
+    ->  memberchk(L-p(P0, A), Ms)
+    ;   P0 = PPit,                      % unconstrained: the prior
+        (   ord_memberchk(L, Cands) -> En = 1 - PPit ; En = 0.0 ),
+        A = 0.0                         % a pit here: not a candidate
+    ),
+    (   M > 0
+    ->  PP is (A + P0 * (M - En)) / M,
+        (   ord_memberchk(L, Cands) -> PW is (1 - P0) / M ; PW = 0.0 )
+    ;   PP = P0, PW = 0.0               % dead (or no candidate left)
+    ).
 
 %!  risk_choice(+Knowledge, +HasArrow, -Choice, -Pd) is semidet.
 %

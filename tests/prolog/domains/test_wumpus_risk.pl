@@ -21,6 +21,37 @@ brute(Squares, Cs, P, S, Prob) :-
     aggregate_all(sum(W), ( member(W-Pits, Configs), memberchk(S, Pits) ), ZS),
     Prob is ZS / Z.
 
+% brute_joint(+Squares, +Constraints, +Cands, +P, +S, -PPit, -PWumpus):
+% pits and Wumpus jointly, as the generator draws them (pits with prior P,
+% then the Wumpus uniformly on a pit-free candidate): every pit
+% configuration of Squares satisfying the constraints, every Wumpus square
+% of Cands without a pit. (The 1/|free squares| factor is left out, as
+% in the library.)
+brute_joint(Squares, Cs, Cands, P, S, PPit, PW) :-
+    length(Squares, N),
+    findall(W-Pits-Wu,
+            ( subset_of(Squares, Pits),
+              forall(member(C, Cs), ( member(X, C), memberchk(X, Pits) -> true )),
+              length(Pits, K),
+              W is P ** K * (1 - P) ** (N - K),
+              member(Wu, Cands), \+ memberchk(Wu, Pits) ),
+            Worlds),
+    aggregate_all(sum(W), member(W-_-_, Worlds), Z),
+    aggregate_all(sum(W), ( member(W-Pits-_, Worlds), memberchk(S, Pits) ), ZP),
+    aggregate_all(sum(W), member(W-_-S, Worlds), ZW),
+    PPit is ZP / Z,
+    PW is ZW / Z.
+
+joint_matches_brute(K, Squares, Cs, Cands, P) :-
+    frontier_risks(K, Rs, _),
+    Rs \== [],
+    forall(member(risk(L, PP, PW), Rs),
+           (   memberchk(L, Squares)
+           ->  brute_joint(Squares, Cs, Cands, P, L, BP, BW),
+               close_to(PP, BP), close_to(PW, BW)
+           ;   PP =:= 0
+           )).
+
 subset_of([], []).
 subset_of([X|Xs], [X|Ys]) :- subset_of(Xs, Ys).
 subset_of([_|Xs], Ys) :- subset_of(Xs, Ys).
@@ -103,5 +134,47 @@ test(no_arrow_half_chance_goes_home, [fail]) :-
     risk_choice(k(8, 0.1, [loc(1, 1)], [], [loc(1, 1), loc(2, 1), loc(1, 2)], [],
                   [loc(2, 1), loc(1, 2)], true),
                 false, _, _).
+
+test(stench_and_breeze_at_entrance_both_deadly) :-
+    % a pit and the Wumpus share (2,1) and (1,2), never the same square:
+    % one holds the pit, the other the Wumpus (the worlds with two pits
+    % leave the Wumpus nowhere)
+    frontier_risks(k(8, 0.1, [loc(1, 1)], [loc(1, 1)], [loc(1, 1)], [],
+                     [loc(2, 1), loc(1, 2)], true), Rs, _),
+    Rs = [risk(loc(1, 2), A, B), risk(loc(2, 1), C, D)],
+    close_to(A, 0.5), close_to(B, 0.5), close_to(C, 0.5), close_to(D, 0.5).
+
+test(wumpus_candidate_in_a_breeze_group) :-
+    % (2,1) breezy and smelly, (1,1) neither; the projector left a far
+    % candidate (5,5) too: by hand, with q = 0.9, the worlds weigh
+    % {pit (3,1)} 0.09 (0.9 * 2 + 0.1), {pit (2,2)} as much, both 0.01 * 0.9:
+    % P(pit (3,1)) = 0.18 / 0.351, P(Wumpus (3,1)) = 0.09 / 0.351
+    K = k(8, 0.1, [loc(1, 1), loc(2, 1)], [loc(2, 1)], [loc(1, 1), loc(2, 1), loc(1, 2)], [],
+          [loc(3, 1), loc(2, 2), loc(5, 5)], true),
+    frontier_risks(K, Rs, _),
+    memberchk(risk(loc(3, 1), PP, PW), Rs),
+    close_to(PP, 0.18 / 0.351), close_to(PW, 0.09 / 0.351),
+    joint_matches_brute(K, [loc(3, 1), loc(2, 2), loc(5, 5)], [[loc(3, 1), loc(2, 2)]],
+                        [loc(3, 1), loc(2, 2), loc(5, 5)], 0.1).
+
+test(joint_chain_matches_brute_force) :-
+    % a row of breezy visited squares (3,2) certain to hold a pit, a
+    % Wumpus candidate all the same (and so impossible for it), with a
+    % known-free candidate (1,3) and an unconstrained one (6,6)
+    Free = [loc(1, 1), loc(2, 1), loc(3, 1), loc(4, 1), loc(1, 3)],
+    K = k(8, 0.2, [loc(1, 1), loc(2, 1), loc(3, 1), loc(4, 1)], [loc(1, 1), loc(2, 1), loc(3, 1), loc(4, 1)],
+          Free, [], [loc(3, 2), loc(1, 3), loc(6, 6)], true),
+    joint_matches_brute(K, [loc(1, 2), loc(2, 2), loc(3, 2), loc(4, 2), loc(5, 1), loc(6, 6)],
+                        [[loc(1, 2)], [loc(2, 2)], [loc(3, 2)], [loc(4, 2), loc(5, 1)]],
+                        [loc(3, 2), loc(1, 3), loc(6, 6)], 0.2).
+
+test(two_groups_share_the_wumpus) :-
+    % two breeze groups far apart, a candidate in each and one known free
+    Free = [loc(1, 1), loc(2, 1), loc(1, 2), loc(6, 1), loc(5, 1)],
+    K = k(8, 0.1, [loc(1, 1), loc(2, 1), loc(6, 1)],
+          [loc(2, 1), loc(6, 1)], Free, [], [loc(3, 1), loc(7, 1), loc(1, 2)], true),
+    joint_matches_brute(K, [loc(3, 1), loc(2, 2), loc(7, 1), loc(6, 2)],
+                        [[loc(2, 2), loc(3, 1)], [loc(6, 2), loc(7, 1)]],
+                        [loc(3, 1), loc(7, 1), loc(1, 2)], 0.1).
 
 :- end_tests(wumpus_risk).
