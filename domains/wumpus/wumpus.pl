@@ -281,7 +281,10 @@ proc(pit_next, some(l, location, and(adjacent(locAgent, l), isPit(l) = true))).
 proc(explore, pi(a, [?(explore_next(a)), a])).
 proc(hunt, pi(a, [?(hunt_next(a)), a])).
 proc(gamble_walk, pi(a, [?(gamble_next(a)), a])).
-proc(gamble_shot, pi(d, [?(gamble_line(d)), face(d), shootFwd, smell])).
+% The smell after a shot tells where the Wumpus is not (the arrow's
+% line) when it did not scream; after a scream it says nothing.
+proc(smell_if_alive, if(aliveWumpus = true, smell, [])).
+proc(gamble_shot, pi(d, [?(gamble_line(d)), face(d), shootFwd, smell_if_alive])).
 proc(go_home, pi(p, [?(home_plan(p)), p])).
 proc(risk_step, pi(p, [?(risk_plan(p)), p])).
 
@@ -385,7 +388,7 @@ step_plan(Loc, Dir, Safe, X, Shoot, Plan) :-
     walk(Path, Loc, Dir, End, EndDir),
     memberchk(End-D, Sides),
     turns(EndDir, D, Turns),
-    (   Shoot == true -> Last = [shootFwd, smell] ; Last = [riskFwd] ),
+    (   Shoot == true -> Last = [shootFwd, smell_if_alive] ; Last = [riskFwd] ),
     append([Path, Turns, Last], Plan).
 
 walk([], L, D, L, D).

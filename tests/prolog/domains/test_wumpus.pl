@@ -67,6 +67,17 @@ test(stench_at_start_shoot_to_learn_miss) :-
     play(world(4, loc(1, 2), [], [loc(3, 3)]), 600, result(final, A, 1, true, true)),
     A = [enter, smell, senseBreeze, senseGold, shootFwd, smell, moveFwd|_],
     count(shootFwd, A, 1).
+test(senses_only_what_is_unknown) :-
+    % after the scream no more smells (a dead Wumpus is no danger); where
+    % every neighbour is known pit-free no breeze is sensed (no pits here:
+    % the squares inside the explored region have all their neighbours
+    % known by then); the glitter everywhere
+    play(world(4, loc(2, 1), [], [loc(3, 3)]), 600, result(final, A, 1, true, true)),
+    A = [enter, smell, senseBreeze, senseGold, shootFwd, moveFwd, senseBreeze, senseGold|_],
+    count(smell, A, 1),
+    count(senseBreeze, A, NB),
+    count(senseGold, A, NG),
+    NB < NG.
 test(eight_by_eight) :-
     play(world(8, loc(5, 5), [loc(3, 2), loc(6, 7), loc(2, 6)], [loc(7, 3)]), 2000,
          result(final, A, 1, true, true)),
