@@ -21,7 +21,8 @@
       1. the Wumpus is known to lie in one direction, alive, and the arrow
          is there: face it and shoot;
       2. gold is known here: pick it up;
-      3. this square has not been sensed: smell, senseBreeze, senseGold;
+      3. this square has not been sensed: senseGold, then smell and
+         senseBreeze where they can tell something new;
       4. no gold yet: walk to the nearest safe unvisited square;
       5. no gold yet and the Wumpus is known to lie in line with some safe
          square: walk there (then 1 shoots);
@@ -267,15 +268,17 @@ proc(risk_plan(P),
                  /* Programs */
 
 proc(face(D), while(neg(dirAgent = D), turn)).
-% Sense what is not known already: no smell when the Wumpus is dead
-% (where it lies no longer matters) or the stench here is known either
-% way (every place left for it is next door, or none is); no breeze when
-% every neighbour is known to be pit-free or one known to be a pit (the
-% breeze would say nothing the risk library counts). The glitter is
-% always sensed: it marks the square visited.
-proc(sense_here, [if(or(aliveWumpus = false, kwhether(wumpus_near)), [], smell),
-                  if(kwhether(pit_next), [], senseBreeze),
-                  senseGold]).
+% Sense what is not known already, the glitter first: gold here (then
+% picked up, the agent goes home) makes stench and breeze useless. No
+% smell when the Wumpus is dead (where it lies no longer matters) or the
+% stench here is known either way (every place left for it is next door,
+% or none is); no breeze when every neighbour is known to be pit-free or
+% one known to be a pit (the breeze would say nothing the risk library
+% counts). The glitter is always sensed: it marks the square visited.
+proc(sense_here, [senseGold,
+                  if(or(gold_found, or(aliveWumpus = false, kwhether(wumpus_near))), [], smell),
+                  if(or(gold_found, kwhether(pit_next)), [], senseBreeze)]).
+proc(gold_found, or(hasGold = true, isGold(locAgent) = true)).
 proc(wumpus_near, some(l, location, and(near(locAgent, l), locWumpus = l))).
 proc(pit_next, some(l, location, and(adjacent(locAgent, l), isPit(l) = true))).
 proc(explore, pi(a, [?(explore_next(a)), a])).

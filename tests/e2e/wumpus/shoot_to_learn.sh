@@ -11,7 +11,7 @@ timeout 120 "$INDIGOLOGD" domains/wumpus/main.pl --trace "$trace" \
   2>"$E2E_TMP/log" || fail "exit $? (log: $(tail -20 "$E2E_TMP/log"))"
 
 actions=$(trace_terms action "$trace")
-expect_eq "first actions" "enter smell senseBreeze senseGold shootFwd" "$(cut -d' ' -f1-5 <<<"$actions")"
+expect_eq "first actions" "enter senseGold smell senseBreeze shootFwd" "$(cut -d' ' -f1-5 <<<"$actions")"
 expect_eq "exogenous" "scream" "$(trace_terms exog "$trace")"
 case " $actions " in *" pickGold "*) ;; *) fail "no pickGold in: $actions" ;; esac
 [ "${actions##* }" = climb ] || fail "last action is not climb: $actions"

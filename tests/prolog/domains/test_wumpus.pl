@@ -28,7 +28,7 @@ textbook(world(4, loc(1, 3), [loc(3, 1), loc(3, 3), loc(4, 4)], [loc(2, 3)])).
 
 :- begin_tests(wumpus_agent).
 
-test(empty_world_gold_next_door, [true(R == result(final, [enter, smell, senseBreeze, senseGold, moveFwd, smell, senseBreeze, senseGold, pickGold, turn, turn, moveFwd, climb], 1, true, true))]) :-
+test(empty_world_gold_next_door, [true(R == result(final, [enter, senseGold, smell, senseBreeze, moveFwd, senseGold, pickGold, turn, turn, moveFwd, climb], 1, true, true))]) :-
     play(world(4, loc(4, 4), [], [loc(2, 1)]), 200, R).
 test(gold_reachable_safely) :-
     play(world(4, loc(4, 1), [loc(3, 3)], [loc(2, 3)]), 400, result(final, A, 1, true, true)),
@@ -38,7 +38,7 @@ test(textbook_world_gold_and_out) :-
     textbook(W),
     play(W, 600, result(final, A, 1, true, true)),
     last(A, climb).
-test(breeze_at_start_climbs_out, [true(A == [enter, smell, senseBreeze, senseGold, climb])]) :-
+test(breeze_at_start_climbs_out, [true(A == [enter, senseGold, smell, senseBreeze, climb])]) :-
     % pits at (2,1) and (1,2): nothing is known safe; leave at once
     play(world(4, loc(4, 4), [loc(2, 1), loc(1, 2)], [loc(3, 3)]), 200, result(final, A, 0, true, true)).
 test(gold_walled_in_by_pits_climbs_out) :-
@@ -60,12 +60,12 @@ test(stench_at_start_shoot_to_learn_hit) :-
     % a stench at (1,1): the Wumpus is at (2,1) or (1,2); shooting right
     % kills it (a scream) and both squares are safe
     play(world(4, loc(2, 1), [], [loc(3, 3)]), 600, result(final, A, 1, true, true)),
-    A = [enter, smell, senseBreeze, senseGold, shootFwd, moveFwd|_],
+    A = [enter, senseGold, smell, senseBreeze, shootFwd, moveFwd|_],
     count(shootFwd, A, 1).
 test(stench_at_start_shoot_to_learn_miss) :-
     % the same with the Wumpus at (1,2): no scream, so it is not in row 1
     play(world(4, loc(1, 2), [], [loc(3, 3)]), 600, result(final, A, 1, true, true)),
-    A = [enter, smell, senseBreeze, senseGold, shootFwd, smell, moveFwd|_],
+    A = [enter, senseGold, smell, senseBreeze, shootFwd, smell, moveFwd|_],
     count(shootFwd, A, 1).
 test(senses_only_what_is_unknown) :-
     % after the scream no more smells (a dead Wumpus is no danger); where
@@ -73,7 +73,7 @@ test(senses_only_what_is_unknown) :-
     % the squares inside the explored region have all their neighbours
     % known by then); the glitter everywhere
     play(world(4, loc(2, 1), [], [loc(3, 3)]), 600, result(final, A, 1, true, true)),
-    A = [enter, smell, senseBreeze, senseGold, shootFwd, moveFwd, senseBreeze, senseGold|_],
+    A = [enter, senseGold, smell, senseBreeze, shootFwd, moveFwd, senseGold, senseBreeze|_],
     count(smell, A, 1),
     count(senseBreeze, A, NB),
     count(senseGold, A, NG),

@@ -34,7 +34,7 @@ test(risky_step_gets_the_gold) :-
     memberchk(riskFwd, A),
     last(A, climb).
 
-test(breeze_at_start_climbs_out, [true(A == [enter, smell, senseBreeze, senseGold, climb])]) :-
+test(breeze_at_start_climbs_out, [true(A == [enter, senseGold, smell, senseBreeze, climb])]) :-
     % a pit at (2,1) or (1,2) with probability 0.53: going home pays
     with_controller(2, play(world(4, loc(4, 4), [loc(2, 1), loc(1, 2)], [loc(3, 3)]), 200,
                             result(final, A, 0, true, true))).
