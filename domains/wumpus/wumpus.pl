@@ -279,7 +279,9 @@ proc(sense_here, [senseGold,
                   if(or(gold_found, or(aliveWumpus = false, kwhether(wumpus_near))), [], smell),
                   if(or(gold_found, kwhether(pit_next)), [], senseBreeze)]).
 proc(gold_found, or(hasGold = true, isGold(locAgent) = true)).
-proc(wumpus_near, some(l, location, and(near(locAgent, l), locWumpus = l))).
+% (one atom over the possible values of locWumpus: cheaper than a
+% quantifier over the grid)
+proc(wumpus_near, near(locAgent, locWumpus)).
 proc(pit_next, some(l, location, and(adjacent(locAgent, l), isPit(l) = true))).
 proc(explore, pi(a, [?(explore_next(a)), a])).
 proc(hunt, pi(a, [?(hunt_next(a)), a])).
