@@ -21,7 +21,8 @@
       1. the Wumpus is known to lie in one direction, alive, and the arrow
          is there: face it and shoot;
       2. gold is known here: pick it up;
-      3. this square has not been sensed: smell, senseBreeze, senseGold;
+      3. this square has not been sensed: senseGold, then smell and
+         senseBreeze where they can tell something new;
       4. no gold yet: walk to the nearest safe unvisited square;
       5. no gold yet and the Wumpus is known to lie in line with some safe
          square: walk there (then 1 shoots);
@@ -267,11 +268,28 @@ proc(risk_plan(P),
                  /* Programs */
 
 proc(face(D), while(neg(dirAgent = D), turn)).
-proc(sense_here, [smell, senseBreeze, senseGold]).
+% Sense what is not known already, the glitter first: gold here (then
+% picked up, the agent goes home) makes stench and breeze useless. No
+% smell when the Wumpus is dead (where it lies no longer matters) or the
+% stench here is known either way (every place left for it is next door,
+% or none is); no breeze when every neighbour is known to be pit-free or
+% one known to be a pit (the breeze would say nothing the risk library
+% counts). The glitter is always sensed: it marks the square visited.
+proc(sense_here, [senseGold,
+                  if(or(gold_found, or(aliveWumpus = false, kwhether(wumpus_near))), [], smell),
+                  if(or(gold_found, kwhether(pit_next)), [], senseBreeze)]).
+proc(gold_found, or(hasGold = true, isGold(locAgent) = true)).
+% (one atom over the possible values of locWumpus: cheaper than a
+% quantifier over the grid)
+proc(wumpus_near, near(locAgent, locWumpus)).
+proc(pit_next, some(l, location, and(adjacent(locAgent, l), isPit(l) = true))).
 proc(explore, pi(a, [?(explore_next(a)), a])).
 proc(hunt, pi(a, [?(hunt_next(a)), a])).
 proc(gamble_walk, pi(a, [?(gamble_next(a)), a])).
-proc(gamble_shot, pi(d, [?(gamble_line(d)), face(d), shootFwd, smell])).
+% The smell after a shot tells where the Wumpus is not (the arrow's
+% line) when it did not scream; after a scream it says nothing.
+proc(smell_if_alive, if(aliveWumpus = true, smell, [])).
+proc(gamble_shot, pi(d, [?(gamble_line(d)), face(d), shootFwd, smell_if_alive])).
 proc(go_home, pi(p, [?(home_plan(p)), p])).
 proc(risk_step, pi(p, [?(risk_plan(p)), p])).
 
@@ -375,7 +393,7 @@ step_plan(Loc, Dir, Safe, X, Shoot, Plan) :-
     walk(Path, Loc, Dir, End, EndDir),
     memberchk(End-D, Sides),
     turns(EndDir, D, Turns),
-    (   Shoot == true -> Last = [shootFwd, smell] ; Last = [riskFwd] ),
+    (   Shoot == true -> Last = [shootFwd, smell_if_alive] ; Last = [riskFwd] ),
     append([Path, Turns, Last], Plan).
 
 walk([], L, D, L, D).
