@@ -208,6 +208,11 @@ indigologd:program_hook(C, mainControl(C)) :-
     current_predicate(user:proc/2),
     user:proc(mainControl(C), _),
     !.
+% A Prolog agent (a FLUX main file: main/0 is a Prolog loop executing
+% actions itself): its main/0 runs as a program of its own (agent.pl).
+indigologd:program_hook('', legacy_prolog_agent(Goal)) :-
+    legacy_agent:agent_application(Goal),
+    !.
 indigologd:program_hook('', control) :-
     legacy_loader:component_loaded(indigolog),
     \+ user_proc(main),

@@ -17,7 +17,9 @@ changed.
 :- use_module(entry, []).
 :- use_module(devices, []).
 :- use_module(vanilla, []).
+:- use_module(agent, []).
 :- user:use_module(lib/tools).
+:- user:use_module(lib/ecl).
 :- user:use_module(entry, [indigolog/0, indigolog/1]).
 :- user:use_module(devices, [device_manager/4]).
 

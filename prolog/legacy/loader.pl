@@ -36,7 +36,8 @@ from the daemon's command line.
 %   Spec (an atom or string naming a file, as a load directive gives it)
 %   names the legacy system Component: `indigolog`, `transfinal`,
 %   `vanilla`, `env_man`, `dev_managers`, `eval_bat`, `eval_know`,
-%   `systemvar`, `config` or `alpha_star`.
+%   `systemvar`, `config`, `alpha_star` or `flux` (the FLUX interpreter,
+%   `Interpreters/flux/flux`, and its CHR file `fluent.chr`).
 legacy_component(Spec, Component) :-
     \+ own_file(Spec),
     spec_parts(Spec, Parts),
@@ -59,7 +60,7 @@ spec_parts(Spec, Parts) :-
     ;   string(Spec) -> atom_string(Atom, Spec)
     ),
     file_name_extension(Base, Ext, Atom),
-    memberchk(Ext, ['', pl]),
+    memberchk(Ext, ['', pl, chr]),
     atomic_list_concat(Parts, /, Base).
 
 %   system_file(Directory, Name, Component): the files of both
@@ -76,6 +77,8 @@ system_file(interpreters, transfinal,             transfinal).
 system_file(interpreters, 'indigolog-vanilla_swi', vanilla).
 system_file(interpreters, 'indigolog-vanilla',    vanilla).
 system_file(interpreters, indigolog_vanilla,      vanilla).
+system_file(flux,         flux,                   flux).
+system_file(flux,         fluent,                 flux).
 system_file(env,          env_man,                env_man).
 system_file(env,          dev_managers,           dev_managers).
 system_file(devices,      env_man,                env_man).
@@ -106,6 +109,7 @@ component(indigolog).
 component(transfinal).
 component(vanilla).
 component(env_man).
+component(flux).
 component(dev_managers).
 component(eval_bat).
 component(eval_know).
@@ -232,6 +236,7 @@ legacy_library(Name, File) :-
 
 library_file(libgraph,   'lib/libgraph.pl').
 library_file(alpha_star, 'lib/alpha_star.pl').
+library_file(tools_ecl,  'lib/tools.pl').
 
 load_component(Component) :-
     note_loader(Component),
@@ -255,6 +260,22 @@ legacy_directive(initialization(Goal), []) :-
 legacy_directive(initialization(Goal, _When), []) :-
     entry_goal(Goal).
 legacy_directive(main, []).
+legacy_directive(set_flag(Flag, Value), (:- legacy_ecl:set_flag(Flag, Value))) :-
+    ecl_flag(Flag).
+
+%   ECLiPSe's compiler flags, which ECLiPSe main files set (SWI-Prolog's
+%   set_flag/2 of any other flag is the application's own counter).
+ecl_flag(debug_compile).
+ecl_flag(variable_names).
+ecl_flag(occur_check).
+ecl_flag(print_depth).
+ecl_flag(gc).
+ecl_flag(gc_policy).
+ecl_flag(macro_expansion).
+ecl_flag(goal_expansion).
+ecl_flag(prefer_rationals).
+ecl_flag(all_dynamic).
+ecl_flag(debugging).
 
 :- public include_component/1.
 include_component(Component) :-

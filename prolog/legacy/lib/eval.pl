@@ -4,6 +4,7 @@
             rdomain/2,                % ?V, +D
             holds/2,                  % +Cond, +H
             now/1,                    % -H
+            update_now/1,             % +H
             currently/2               % ?F, ?V
           ]).
 /** <module> What the legacy evaluators gave applications in `user`
@@ -67,6 +68,15 @@ now(H) :-
     ->  H = H0
     ;   H = []
     ).
+
+%!  update_now(+H) is det.
+%
+%   The legacy interpreter's update_now/1: H is now/1's history from now
+%   on, in this thread. Prolog agents (FLUX main files, in a thread of
+%   their own, agent.pl) keep their own record of what they did with it;
+%   the cycle's steps set now/1 themselves.
+update_now(H) :-
+    nb_setval(legacy_now, H).
 
 %!  currently(?F, ?V) is nondet.
 %
