@@ -319,3 +319,22 @@ TEST(WumpusWorldLegacy, RandomWorldsKeepTheOldDevicesRanges) {
     }
     EXPECT_EQ(WumpusWorld::generate_legacy(8, 20, 1, 7).pits, WumpusWorld::generate_legacy(8, 20, 1, 7).pits);
 }
+
+// The actions of the 2015 Wumpus-FLUX agent (its perform/2): enter and
+// climb fall to the old device's catch-all (`ok`, nothing moves), the
+// separate sensing actions answer 1/0, the sensing shot 1/0.
+TEST(WumpusWorldLegacy, TheFluxAgentsActions) {
+    WumpusWorld w = legacy_textbook();
+    EXPECT_EQ(w.execute("enter"), "ok");
+    EXPECT_EQ(w.agent(), (Square{1, 1}));
+    EXPECT_EQ(w.heading(), Heading::right);
+    EXPECT_EQ(run(w, {"smell", "senseBreeze", "senseGold"}), (std::vector<std::string>{"0", "0", "0"}));
+    EXPECT_EQ(run(w, {"moveFwd", "smell", "senseBreeze", "senseGold"}),
+              (std::vector<std::string>{"1", "0", "1", "0"}));  // (2,1): next to the pit at (3,1)
+    EXPECT_EQ(w.execute("climb"), "ok");  // not at the entrance: answered, not climbed
+    EXPECT_FALSE(w.climbed());
+    EXPECT_EQ(run(w, {"turn", "turn", "moveFwd", "climb"}), (std::vector<std::string>{"1", "1", "1", "ok"}));
+    EXPECT_TRUE(w.climbed());
+    EXPECT_EQ(w.execute("shoot"), "0");  // left along y=1 from (1,1): no Wumpus
+    EXPECT_EQ(w.execute("shoot"), "failed");  // no arrow left
+}
