@@ -26,11 +26,14 @@ such a goal runs as the program `legacy_prolog_agent(Goal)`:
 The program term records what was handed to the cycle
 (`legacy_prolog_agent(Goal, step(N, A))`, the N-th action A): a step the
 cycle abandons (an exogenous event interrupted it) leaves the program as
-it was, and the step computed again finds the message it had taken
-(received/2) and the outcome it had handed back (answered/1): nothing is
-lost and nothing is sent twice. The wait for the thread takes messages
-with signals blocked, 50 ms at a time, so that an interrupt never falls
-between taking a message and recording it.
+it was. Both sides keep what they say to each other in facts, the
+agent's N-th message (posted/2) and the outcome of its N-th action
+(outcome/2), and only wake the other up through its message queue: the
+step computed again finds the message, and finds the outcome handed back
+already; an interrupt, which may fall anywhere in the step, loses nothing
+and sends nothing twice. (Taking a message with signals blocked,
+sig_atomic/1, would do the same if SWI-Prolog 9.0.4 delivered a signal
+raised meanwhile; it does not, reliably.)
 
 The thread is stopped when the daemon ends (at_halt/1) and when the run
 ends the program. init/0 and fin/0, which started and stopped the old
@@ -40,7 +43,7 @@ the devices load_device/3 names.
 
 :- use_module(library(lists)).
 
-:- dynamic agent/3, received/2, answered/1.
+:- dynamic agent/3, posted/2, outcome/2.
 
 :- public agent_application/1, agent_action/1.
 
@@ -103,27 +106,43 @@ next_message(legacy_prolog_agent(G, step(N0, A)), H, N, Message) :-
     N is N0 + 1,
     message(G, N, Message).
 
+%   The agent's record comes first, its thread (by alias) second: a step
+%   interrupted in between starts the thread when computed again, and
+%   never a second one.
 start_agent(G) :-
-    (   agent(G, _, _)
-    ->  true
-    ;   % Each outcome is read from the history (outcome_in_history/3):
+    (   agent(G, Thread, _)
+    ->  (   catch(thread_property(Thread, status(_)), _, fail)
+        ->  true
+        ;   create_agent_thread(G)
+        )
+    ;   retractall(posted(_, _)),
+        retractall(outcome(_, _)),
+        % Each outcome is read from the history (outcome_in_history/3):
         % the history must not be rolled forward under the agent's feet.
         projector:set_roll_policy(off),
+        flag(legacy_agent_threads, K, K + 1),
+        format(atom(Thread), "legacy_agent_~w", [K]),
         message_queue_create(Queue),
-        sig_atomic(( thread_create(legacy_agent:run_agent(G, Queue), Thread, []),
-                     assertz(agent(G, Thread, Queue)) )),
-        print_message(informational,
-                      format("legacy: running the Prolog agent ~q in thread ~w", [G, Thread]))
+        assertz(agent(G, Thread, Queue)),
+        create_agent_thread(G)
     ).
 
+create_agent_thread(G) :-
+    agent(G, Thread, Queue),
+    thread_create(legacy_agent:run_agent(G, Queue), _, [alias(Thread)]),
+    print_message(informational,
+                  format("legacy: running the Prolog agent ~q in thread ~w", [G, Thread])).
+
+%   The outcome of the agent's N-th message (action A): a fact first, then
+%   a wake-up. Computed again, the step wakes the agent again (harmless).
 answer(G, N, A, H) :-
-    (   answered(N)
+    (   outcome(N, _)
     ->  true
     ;   outcome_in_history(A, H, Outcome),
-        agent(G, Thread, _),
-        sig_atomic(( thread_send_message(Thread, outcome(N, Outcome)),
-                     assertz(answered(N)) ))
-    ).
+        assertz(outcome(N, Outcome))
+    ),
+    agent(G, Thread, _),
+    catch(thread_send_message(Thread, wake), _, true).
 
 %   outcome_in_history(+A, +H, -Outcome): what the device answered to the
 %   last A of H (exogenous events may have entered on top of it); when
@@ -144,19 +163,18 @@ outcome_in_history(A, H, Outcome) :-
     ;   Outcome = failed
     ).
 
+%   The agent's messages are facts (posted/2) it asserts before it wakes
+%   the cycle through the queue: an interrupt that ends the wait (or
+%   takes a wake-up with it) loses nothing.
 message(G, N, Message) :-
-    (   received(N, M)
-    ->  Message = M
-    ;   agent(G, _, Queue),
-        repeat,
-        sig_atomic(take_message(Queue, N)),
-        !,
-        received(N, Message)
+    agent(G, _, Queue),
+    repeat,
+    (   posted(N, M)
+    ->  !,
+        Message = M
+    ;   thread_get_message(Queue, _, [timeout(0.2)]),
+        fail
     ).
-
-take_message(Queue, N) :-
-    thread_get_message(Queue, M, [timeout(0.05)]),
-    assertz(received(N, M)).
 
 %   Stops the agent's thread (when it still runs) and forgets it.
 stop_agent(G) :-
@@ -183,7 +201,7 @@ stop_all :-
 :- public run_agent/2.
 run_agent(G, Queue) :-
     nb_setval(legacy_agent_queue, Queue),
-    nb_setval(legacy_agent_actions, 0),
+    nb_setval(legacy_agent_messages, 0),
     (   catch(G, Error, true)
     ->  (   var(Error)
         ->  Result = done
@@ -195,8 +213,16 @@ run_agent(G, Queue) :-
     ),
     (   Result == stopped
     ->  true
-    ;   thread_send_message(Queue, Result)
+    ;   post(Result, _)
     ).
+
+post(Message, N) :-
+    nb_getval(legacy_agent_queue, Queue),
+    nb_getval(legacy_agent_messages, N0),
+    N is N0 + 1,
+    nb_setval(legacy_agent_messages, N),
+    assertz(posted(N, Message)),
+    thread_send_message(Queue, wake).
 
 %!  execute_action(+Action, +H, ?Type, -N, -Outcome) is det.
 %
@@ -206,16 +232,19 @@ run_agent(G, Queue) :-
 %   failed the action), N the number of the agent's action. H and Type
 %   are not needed. Outside an agent's thread: an error.
 execute_action(Action, _H, _Type, N, Outcome) :-
-    (   catch(nb_getval(legacy_agent_queue, Queue), _, fail)
+    (   catch(nb_getval(legacy_agent_queue, _), _, fail)
     ->  true
     ;   throw(error(context_error(execute_action/5, 'not in a legacy Prolog agent'), _))
     ),
-    nb_getval(legacy_agent_actions, N0),
-    N is N0 + 1,
-    nb_setval(legacy_agent_actions, N),
-    thread_send_message(Queue, action(Action)),
-    thread_get_message(outcome(_, Outcome0)),
-    Outcome = Outcome0.
+    post(action(Action), N),
+    thread_self(Me),
+    repeat,
+    (   outcome(N, Outcome0)
+    ->  !,
+        Outcome = Outcome0
+    ;   thread_get_message(Me, wake, [timeout(0.2)]),
+        fail
+    ).
 
 %!  agent_action(+A) is semidet.
 %
@@ -224,6 +253,6 @@ execute_action(Action, _H, _Type, N, Outcome) :-
 %   device's outcome in the history, where the next step reads it.
 agent_action(A) :-
     nonvar(A),
-    received(_, action(A1)),
+    posted(_, action(A1)),
     A1 =@= A,
     !.

@@ -86,9 +86,52 @@ quietly(Goal) :-
 
 fresh_run :-
     legacy_agent:stop_all,
-    retractall(legacy_agent:received(_, _)),
-    retractall(legacy_agent:answered(_)),
+    retractall(legacy_agent:posted(_, _)),
+    retractall(legacy_agent:outcome(_, _)),
     reset_world.
+
+%   Raises an exception into Target every 7 ms until told to stop.
+interrupter(Target) :-
+    thread_self(Me),
+    repeat,
+    (   thread_get_message(Me, stop, [timeout(0.007)])
+    ->  !
+    ;   catch(thread_signal(Target, legacy_agent_test:interrupt_step), _, true),
+        fail
+    ).
+
+% Run by the target thread: an exception while it computes a step only.
+legacy_agent_test:interrupt_step :-
+    (   nb_current(in_step, true)
+    ->  throw(step_interrupt)
+    ;   true
+    ).
+
+run_interrupted(P, H, Actions, End, C0, C) :-
+    catch(( nb_setval(in_step, true),
+            ( step(P, H, R) -> true ; R = failed ),
+            nb_setval(in_step, false) ),
+          step_interrupt,
+          ( nb_setval(in_step, false), R = interrupted )),
+    (   R == interrupted
+    ->  C1 is C0 + 1,
+        run_interrupted(P, H, Actions, End, C1, C)
+    ;   R == final
+    ->  Actions = [], End = final, C = C0
+    ;   R = trans(P1, A)
+    ->  once(outcome(A, O)),
+        Actions = [A|As],
+        run_interrupted(P1, [e(A, O), A|H], As, End, C0, C)
+    ;   Actions = [], End = R, C = C0
+    ).
+
+step(P, H, R) :-
+    (   transfinal:final(P, H)
+    ->  R = final
+    ;   transfinal:trans(P, H, P1, [A|H])
+    ->  R = trans(P1, A)
+    ;   R = failed
+    ).
 
 :- begin_tests(legacy_agent, [setup(fresh_run), cleanup(fresh_run)]).
 
@@ -132,7 +175,7 @@ test(step_again) :-
               transfinal:trans(P1, H2, P2b, H3b) )),
     assertion(P2-H3 == P2b-H3b),
     assertion(H3 = [senseBreeze|_]),
-    aggregate_all(count, legacy_agent:answered(1), Sent),
+    aggregate_all(count, legacy_agent:outcome(1, _), Sent),
     assertion(Sent == 1).
 
 % An exception raised into the step while it waits for the agent (as the
@@ -147,6 +190,23 @@ test(interrupted_wait) :-
     assertion(Interrupted == true),
     quietly(transfinal:trans(P0, [], _, H1)),
     assertion(H1 == [enter]).
+
+% Interrupts raised into the steps every few milliseconds, as the cycle's
+% step interrupt does (an exception at any point of the step, which is
+% then computed again): the same run.
+test(interrupted_often) :-
+    fresh_run,
+    setenv('DIGGER_THINK', '0.02'),
+    thread_self(Me),
+    thread_create(interrupter(Me), Interrupter, []),
+    call_cleanup(quietly(run_interrupted(legacy_prolog_agent(user:main), [], Actions, End, 0, Count)),
+                 ( thread_send_message(Interrupter, stop),
+                   thread_join(Interrupter, _),
+                   unsetenv('DIGGER_THINK') )),
+    expected(Expected),
+    assertion(Actions == Expected),
+    assertion(End == final),
+    assertion(Count > 10).
 
 % Exogenous events on top of the outcome; a failed action.
 test(outcome_under_events) :-
