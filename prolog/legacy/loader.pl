@@ -298,10 +298,19 @@ legacy_source :-
 user:message_hook(discontiguous(_, _), warning, _Lines) :-
     legacy_source.
 
-% An application may define a predicate the legacy evaluators gave it
-% (its own now/1 or domain/2): its definition wins, quietly, as it did
-% when the evaluator's clauses and the application's met in `user`.
-user:message_hook(ignored_weak_import(user, legacy_eval:_), warning, _Lines).
+% An application may define a predicate the legacy system gave it (its
+% own now/1, domain/2 or type_prolog/1): its definition wins, quietly, as
+% it did when the system's clauses and the application's met in `user`.
+user:message_hook(ignored_weak_import(user, Module:_), warning, _Lines) :-
+    quiet_library(Module).
+
+% The modules of this layer whose predicates stand for the legacy
+% system's in `user` (main_ecl.pl's own type_prolog(ecl), init/0, ...).
+quiet_library(legacy_eval).
+quiet_library(legacy_tools).
+quiet_library(legacy_ecl).
+quiet_library(legacy_flux).
+quiet_library(legacy_agent).
 
                  /*******************************
                  *           dir/2              *

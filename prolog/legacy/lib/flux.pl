@@ -65,11 +65,20 @@ that every consistent labelling gives the same value).
 
 :- chr_constraint
     not_holds/2, not_holds_all/2, duplicate_free/1, or/2,
-    cancel/2, cancelled/2.
+    cancel/2, cancelled/2, excluded/3.
 
                  /*******************************
                  *     CONSTRAINT HANDLING      *
                  *******************************/
+
+% excluded(F, Z, R): R = yes when a constraint on the open tail Z says
+% that F is not in Z outright (so binding Z to [F|_] would fail), else
+% R = no. A query only: it asks the constraints of Z, and does not wake
+% each of them as binding Z would (holds/2 on an open tail).
+% The universal ones first: fewer, and they exclude whole families.
+not_holds_all(F, Z) \ excluded(G, Z, R) <=> subsumes_term(F, G) | R = yes.
+not_holds(F, Z) \ excluded(G, Z, R)     <=> F == G | R = yes.
+excluded(_, _, R)                       <=> R = no.
 
 % A constraint on a state moves down the list as the list becomes known.
 not_holds(_, [])              <=> true.
@@ -264,22 +273,33 @@ arg_code(A, C) :-
 %
 %   Fluent F holds in state Z: it is one of the fluents Z lists, or
 %   (when Z's tail is unknown) Z's tail is made to contain it.
-holds(F, [F|_]).
 holds(F, Z) :-
-    nonvar(Z),
-    Z = [G|Z1],
+    var(Z),
+    !,
+    may_add(F, Z),
+    Z = [F|_].
+holds(F, [F|_]).
+holds(F, [G|Z]) :-
     F \== G,
-    holds(F, Z1).
+    holds(F, Z).
+
+%   may_add(+F, +Z): the open tail Z may be made to contain F.
+may_add(F, Z) :-
+    excluded(F, Z, R),
+    R == no.
 
 %!  holds(?F, ?Z, -Zp) is nondet.
 %
 %   As holds/2; Zp is Z without F.
+holds(F, Z, Zp) :-
+    var(Z),
+    !,
+    may_add(F, Z),
+    Z = [F|Zp].
 holds(F, [F|Z], Z).
-holds(F, Z, [G|Zp]) :-
-    nonvar(Z),
-    Z = [G|Z1],
+holds(F, [G|Z], [G|Zp]) :-
     F \== G,
-    holds(F, Z1, Zp).
+    holds(F, Z, Zp).
 
 %!  cancel(+F, +Z1, -Z2) is det.
 %
