@@ -76,8 +76,20 @@ fin.
 transfinal:construct(legacy_prolog_agent(_)).
 transfinal:construct(legacy_prolog_agent(_, _)).
 
-transfinal:trans_c(E, H, legacy_prolog_agent(G, step(N, A)), [A|H]) :-
-    E =.. [legacy_prolog_agent, G|_],
+% Indexed on the construct: every other program's steps never see these.
+transfinal:trans_c(legacy_prolog_agent(G), H, E1, H1) :-
+    legacy_agent:agent_trans(legacy_prolog_agent(G), H, E1, H1).
+transfinal:trans_c(legacy_prolog_agent(G, S), H, E1, H1) :-
+    legacy_agent:agent_trans(legacy_prolog_agent(G, S), H, E1, H1).
+transfinal:final_c(legacy_prolog_agent(G), H) :-
+    legacy_agent:agent_final(legacy_prolog_agent(G), H).
+transfinal:final_c(legacy_prolog_agent(G, S), H) :-
+    legacy_agent:agent_final(legacy_prolog_agent(G, S), H).
+
+:- public agent_trans/4, agent_final/2.
+
+agent_trans(E, H, legacy_prolog_agent(G, step(N, A)), [A|H]) :-
+    arg(1, E, G),
     next_message(E, H, N, Message),
     (   Message = action(A)
     ->  true
@@ -90,8 +102,8 @@ transfinal:trans_c(E, H, legacy_prolog_agent(G, step(N, A)), [A|H]) :-
         fail
     ).
 
-transfinal:final_c(E, H) :-
-    E =.. [legacy_prolog_agent, G|_],
+agent_final(E, H) :-
+    arg(1, E, G),
     next_message(E, H, _, Message),
     Message == done,
     stop_agent(G).

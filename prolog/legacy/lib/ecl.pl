@@ -27,9 +27,14 @@ library(tools_ecl), the system's ECLiPSe tools, is our lib/tools.pl
 (loader.pl).
 */
 
-:- use_module(library(clpfd)).
 :- use_module(library(apply)).
 :- op(700, xfx, ::).
+:- op(450, xfx, ..).          % as library(clpfd) has it
+
+% library(clpfd) is loaded when an application asks for it (lib(fd), a
+% domain declaration), never before: loading it changes how other
+% applications' files compile (yall lambdas in domains/wumpus are no
+% longer expanded at compile time).
 :- use_module(library(lists)).
 
 :- public set_flag/2.
@@ -59,6 +64,12 @@ ecl_library(scattered, true).
 ecl_library(lists,     user:use_module(library(lists))).
 ecl_library(chr,       user:use_module(library(chr))).
 
+clpfd_loaded :-
+    (   current_module(clpfd)
+    ->  true
+    ;   use_module(library(clpfd), [])
+    ).
+
 load_fd :-
     user:use_module(library(clpfd)),
     op(700, xfx, user:(::)).
@@ -68,10 +79,11 @@ load_fd :-
 %   ECLiPSe's domain declaration: each of Vars (a variable, an integer or
 %   a list of them) is in Domain.
 Vars :: Domain :-
+    clpfd_loaded,
     domain_set(Domain, Set),
     (   is_list(Vars)
-    ->  Vars ins Set
-    ;   Vars in Set
+    ->  clpfd:ins(Vars, Set)
+    ;   clpfd:in(Vars, Set)
     ).
 
 domain_set(Domain, _) :-

@@ -103,7 +103,8 @@ interrupter(Target) :-
 % Run by the target thread: an exception while it computes a step only.
 legacy_agent_test:interrupt_step :-
     (   nb_current(in_step, true)
-    ->  throw(step_interrupt)
+    ->  nb_setval(in_step, false),      % one per step: none after it
+        throw(step_interrupt)
     ;   true
     ).
 
@@ -112,7 +113,7 @@ run_interrupted(P, H, Actions, End, C0, C) :-
             ( step(P, H, R) -> true ; R = failed ),
             nb_setval(in_step, false) ),
           step_interrupt,
-          ( nb_setval(in_step, false), R = interrupted )),
+          R = interrupted),
     (   R == interrupted
     ->  C1 is C0 + 1,
         run_interrupted(P, H, Actions, End, C1, C)
