@@ -234,4 +234,20 @@ test(sensing) :-
     assertion(projector:sensing(enter, _)),
     assertion(\+ projector:sensing(jump, _)).
 
+% The agent's goal raises an exception: the step raises it (the cycle's
+% runtime fault); it fails: no step and not final (the program failed).
+test(agent_error, [throws(boom)]) :-
+    fresh_run,
+    quietly(transfinal:trans(legacy_prolog_agent(user:agent_boom), [], _, _)).
+
+test(agent_fails) :-
+    fresh_run,
+    P = legacy_prolog_agent(user:agent_gives_up),
+    quietly(( \+ transfinal:final(P, []),
+              \+ transfinal:trans(P, [], _, _) )),
+    assertion(\+ legacy_agent:agent(_, _, _)).
+
 :- end_tests(legacy_agent).
+
+user:agent_boom :- throw(boom).
+user:agent_gives_up :- fail.
