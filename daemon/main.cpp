@@ -12,15 +12,20 @@
 #include <filesystem>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "broker/broker_client.hpp"
+#include "broker/broker_device.hpp"
+#include "broker/topic_filter.hpp"
 #include "cli/help_extras.hpp"
 #include "cycle/app_check.hpp"
 #include "cycle/cycle.hpp"
 #include "cycle/exog_port_handler.hpp"
 #include "cycle/exog_queue.hpp"
+#include "cycle/mqtt_message_handler.hpp"
 #include "cycle/sensing_script.hpp"
 #include "exog/exog_server.hpp"
 #include "em/environment_manager.hpp"
@@ -58,6 +63,8 @@ struct Options {
     exog::ExogServerConfig exog_limits;
     double exog_idle_timeout = 300;  // seconds; 0: never
     cycle::AppCheckOptions checks;  // --check, --list-controllers (issue 12)
+    std::string mqtt;        // --mqtt HOST:PORT (issue 16); empty: no broker
+    std::string agent_name;  // --agent-name; default: the first file's base name
 };
 
 void add_options(CLI::App& app, Options& options) {
@@ -144,6 +151,15 @@ void add_options(CLI::App& app, Options& options) {
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str()
         ->group("Exogenous events");
+
+    app.add_option("--mqtt", options.mqtt,
+                   "Connect to the MQTT broker at HOST:PORT (docs/mqtt.md): mqtt_subscribe/1 topics become "
+                   "exogenous events, mqtt_action/3 actions are published; status and trace on "
+                   "indigologd/NAME/status (retained) and indigologd/NAME/trace")
+        ->group("Team (MQTT)");
+    app.add_option("--agent-name", options.agent_name,
+                   "The agent's NAME on the broker (default: the first FILE's base name)")
+        ->group("Team (MQTT)");
 
     const char* output = "Output";
     app.add_option("--trace", options.trace_path,
@@ -466,12 +482,53 @@ void write_start_record(trace::TraceWriter& trace, const Options& options, const
     trace.record("start", std::move(fields));
 }
 
+// --mqtt: the broker's address, the agent's name and the application's
+// topic filters (prolog/em/mqtt.pl). Throws CLI::ValidationError (exit 2).
+broker::BrokerConfig broker_config(const Options& options) {
+    broker::BrokerConfig config;
+    std::string why;
+    if (!broker::parse_broker_address(options.mqtt, config, why)) throw CLI::ValidationError("--mqtt", why);
+    config.agent = options.agent_name.empty() ? std::filesystem::path(options.files.front()).stem().string()
+                                              : options.agent_name;
+    if (const std::string problem = broker::agent_name_problem(config.agent); !problem.empty())
+        throw CLI::ValidationError("--agent-name", "`" + config.agent + "` cannot be an agent's name: " + problem);
+    prolog::Frame frame;
+    const prolog::Predicate subscriptions("mqtt", "mqtt_subscriptions", 1);
+    term_t args = PL_new_term_refs(1);
+    if (!subscriptions.call(args)) throw prolog::PrologError("mqtt:mqtt_subscriptions/1 failed");
+    term_t list = PL_copy_term_ref(args), item = PL_new_term_ref();
+    while (PL_get_list(list, item, list)) {
+        const std::string filter = prolog::atomic_text(item);
+        if (const std::string problem = broker::filter_problem(filter); !problem.empty())
+            throw CLI::ValidationError("mqtt_subscribe/1", "`" + filter + "` is no topic filter: " + problem);
+        config.subscriptions.push_back(filter);
+    }
+    return config;
+}
+
+// The application declares mqtt_subscribe/1 or mqtt_action/3.
+bool application_uses_mqtt() {
+    prolog::Frame frame;
+    const prolog::Predicate declared("mqtt", "mqtt_declared", 0);
+    return declared.call(0);
+}
+
+broker::StatusReport broker_status(const cycle::CycleStatus& status) {
+    broker::StatusReport report;
+    report.state = status.paused ? "paused" : status.waiting ? "waiting" : "running";
+    report.history_length = status.history_length;
+    report.pending_events = status.pending_events;
+    if (!status.last_actions.empty()) report.last_action = status.last_actions.front();
+    return report;
+}
+
 int run(const Options& options, const char* argv0) {
     log::Level level = log::Level::info;
     log::parse_level(options.log_level, level);
     log::set_level(level);
 
     std::vector<std::string> route_names;  // the devices --route names
+    std::optional<broker::BrokerConfig> mqtt_config;  // --mqtt
     try {
         prolog::Runtime::initialize(argv0);
         log::debug("indigologd") << "Prolog sources in " << prolog::Runtime::prolog_dir();
@@ -481,6 +538,10 @@ int run(const Options& options, const char* argv0) {
         if (!options.cycle.controller.empty()) run_controller_entry(options.cycle.controller);
         if (!options.roll.empty()) call_projector("set_roll_policy", roll_policy_term(options.roll));
         route_names = install_routes(options.routes);
+        if (!options.mqtt.empty()) mqtt_config = broker_config(options);
+        else if (!options.checks.check && !options.checks.list_controllers && application_uses_mqtt())
+            log::warn("mqtt") << "the application declares mqtt_subscribe/1 or mqtt_action/3, but no --mqtt "
+                                 "broker is given: its messages never come and its mqtt actions fail";
     } catch (const prolog::PrologError& error) {
         log::error("load") << error.what();
         return kExitUsage;
@@ -556,6 +617,34 @@ int run(const Options& options, const char* argv0) {
             return kExitUsage;
         }
     }
+    // --mqtt: the broker's own thread checks messages with Prolog, publishes
+    // actions routed to `mqtt`, the status and every trace record; it goes
+    // before the cycle does (declared after it).
+    std::unique_ptr<cycle::MqttMessageHandler> mqtt_handler;
+    std::unique_ptr<broker::BrokerClient> mqtt_client;
+    std::unique_ptr<broker::BrokerDevice> mqtt_device;
+    if (mqtt_config) {
+        mqtt_handler = std::make_unique<cycle::MqttMessageHandler>(queue, prolog::Runtime::prolog_dir());
+        cycle::MqttMessageHandler& handler = *mqtt_handler;
+        mqtt_client = std::make_unique<broker::BrokerClient>(
+            *mqtt_config, [&handler](const std::string& topic, const std::string& payload,
+                                     std::chrono::steady_clock::time_point received) {
+                handler.handle(topic, payload, received);
+            });
+        mqtt_client->set_status_source([&cycle] { return broker_status(cycle.status()); });
+        mqtt_device = std::make_unique<broker::BrokerDevice>(*mqtt_client);
+        environment->attach_executor(broker::BrokerDevice::kName, mqtt_device.get());
+        broker::BrokerClient& client = *mqtt_client;
+        trace->set_observer([&client](const std::string& line) { client.publish_trace(line); });
+        mqtt_client->start();
+    }
+    struct ForgetObserver {  // before the client goes, on every return
+        trace::TraceWriter& trace;
+        bool set;
+        ~ForgetObserver() {
+            if (set) trace.set_observer({});
+        }
+    } forget_observer{*trace, mqtt_client != nullptr};
     // The first record says what runs, so that a trace read alone (or
     // appended to, --trace-append) tells which run its records belong to;
     // the devices start after it, so that their records follow it.
@@ -568,7 +657,8 @@ int run(const Options& options, const char* argv0) {
     }
     if (!settle_routes(options, route_names, *environment)) return kExitUsage;
     // The internal device reports nothing: only the port and device processes wake a wait.
-    cycle.set_can_be_woken(exog_server != nullptr || !environment->device_names().empty());
+    cycle.set_can_be_woken(exog_server != nullptr || mqtt_client != nullptr ||
+                           !environment->device_names().empty());
     {
         std::lock_guard<std::recursive_mutex> lock(g_targets.mutex);
         g_targets.cycle = &cycle;
@@ -576,8 +666,10 @@ int run(const Options& options, const char* argv0) {
         if (g_targets.stop_before_run) cycle.request_stop();
     }
     int code;
+    cycle::RunStatus run_status = cycle::RunStatus::error;
     try {
-        code = cycle::exit_code(cycle.run(options.cycle));
+        run_status = cycle.run(options.cycle);
+        code = cycle::exit_code(run_status);
     } catch (const prolog::PrologError& error) {
         log::error("program") << error.what();
         code = kExitUsage;
@@ -594,6 +686,15 @@ int run(const Options& options, const char* argv0) {
         if (code == 0 && g_halt.requested && g_halt.status != 0) code = kExitFailed;
     }
     if (exog_server) exog_server->stop();
+    if (mqtt_client) {
+        // The last status says how the run ended; then what is queued gets
+        // its chance to reach the broker.
+        broker::StatusReport report = broker_status(cycle.status());
+        report.state = "ended";
+        report.end_status = cycle::to_string(run_status);
+        mqtt_client->publish_final_status(report);
+        mqtt_client->stop();
+    }
     sensing.report_unconsumed(internal);
     if (trace->failed()) {
         log::error("indigologd") << "the run ended because " << trace->failure();

@@ -686,7 +686,24 @@ ActionOutcome EnvironmentManager::failed(long number, const std::string& device)
     return outcome;
 }
 
+void EnvironmentManager::attach_executor(const std::string& name, ActionExecutor* executor) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    attached_[name] = executor;
+}
+
 ActionOutcome EnvironmentManager::execute(const ActionOrder& order) {
+    if (const auto it = attached_.find(order.device); it != attached_.end()) {
+        long number;
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            number = ++next_number_;
+            if (cancelled_) return failed(number, order.device);
+        }
+        ActionOutcome outcome = it->second->execute(order);
+        outcome.number = number;
+        outcome.device = order.device;
+        return outcome;
+    }
     if (order.device == config_.internal_device) {
         long number;
         {
@@ -771,6 +788,7 @@ void EnvironmentManager::cancel_pending() {
         fail_pending_locked();
     }
     changed_.notify_all();
+    for (const auto& entry : attached_) entry.second->cancel_pending();
 }
 
 void EnvironmentManager::fail_pending_locked() {

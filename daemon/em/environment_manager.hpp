@@ -106,6 +106,12 @@ public:
     // binds them unambiguously; the port listens only meanwhile.
     bool start_device(const DeviceSpec& spec, const std::function<bool()>& launch = {});
 
+    // An executor inside the daemon that takes the actions routed to
+    // `name`, as the internal device does (the broker's `mqtt`, issue 16).
+    // Call before the run; `executor` must outlive the EM. The EM numbers
+    // its actions with the others and passes cancel_pending() on to it.
+    void attach_executor(const std::string& name, ActionExecutor* executor);
+
     ActionOutcome execute(const ActionOrder& order) override;
 
     // The run is ending (a signal, a halt): every action waiting for its
@@ -158,6 +164,7 @@ private:
 
     EnvironmentManagerConfig config_;
     ActionExecutor* internal_;
+    std::map<std::string, ActionExecutor*> attached_;  // set before the run, read only after
     ExogSink* sink_;
     EventCallback on_event_;
 

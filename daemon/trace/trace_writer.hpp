@@ -30,7 +30,14 @@ public:
     TraceWriter& operator=(const TraceWriter&) = delete;
     ~TraceWriter();
 
-    bool enabled() const { return out_ != nullptr; }
+    // A file to write, or an observer to tell (the broker, issue 16).
+    bool enabled() const { return out_ != nullptr || has_observer_.load(); }
+
+    // Called with every record's JSON text (no newline), in order, under the
+    // writer's lock: it must only queue (the broker publishes each record on
+    // its own thread). Records are made for it even without a trace file.
+    // Any thread; an empty function removes it.
+    void set_observer(std::function<void(const std::string&)> observer);
 
     void action(const std::string& term, const std::string& device, long number,
                 const std::optional<std::string>& outcome);
@@ -81,6 +88,8 @@ private:
     std::string failure_;
     std::atomic<bool> failed_{false};
     std::function<void()> on_failure_;
+    std::function<void(const std::string&)> observer_;
+    std::atomic<bool> has_observer_{false};
 };
 
 }  // namespace indigologd::trace

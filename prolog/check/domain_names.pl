@@ -149,7 +149,8 @@ domain_predicate(PI) :-
                  em_address/2, load_device/3, load_devices/1, main/0,
                  controller/1, settles/2, rejects/5, sensing/2,
                  translate_sensing/3, translate_exog/2, causes/4,
-                 load_environment/0, exog_occurs/2, server_host/1 ]).
+                 load_environment/0, exog_occurs/2, server_host/1,
+                 mqtt_subscribe/1, mqtt_action/3 ]).
 
 %!  user_defined(?PI) is nondet.
 %

@@ -17,6 +17,7 @@ asks before and after it has an action executed.
 
 :- use_module(library(pairs)).
 :- use_module(library(lists)).
+:- use_module(mqtt, [mqtt_publication/2]).
 
 %!  app_device(?Device, ?Name, ?Generation) is nondet.
 %
@@ -54,6 +55,8 @@ set_cli_default_device(Device) :-
 %
 %   Device executes Action as the low-level Code. First the command
 %   line's --route table (Code is the action itself); then the
+%   application's mqtt_action/3 (device `mqtt`, the broker: Code is
+%   mqtt_publish(Topic, Payload), prolog/em/mqtt.pl); then the
 %   application's how_to_execute/3:
 %
 %     - An application that asked for devices in the 2002-2015 way gets
@@ -71,6 +74,9 @@ action_route(Action, Device, Action) :-
     subsumes_term(Pattern, Action),
     !,
     Device = Device0.
+action_route(Action, mqtt, Code) :-
+    mqtt_publication(Action, Code),
+    !.
 action_route(Action, Device, Code) :-
     current_predicate(user:how_to_execute/3),   % no exception per action when absent
     app_device(_, _, legacy),

@@ -1,0 +1,40 @@
+#pragma once
+// What a message from the MQTT broker means (issue 16): its payload is read
+// by prolog/em/exog_port.pl exactly as a line of the exogenous port is (as
+// data, bounded, from the same budget of new names) and must be an
+// exogenous action of the domain. Only then is it queued, with source
+// `mqtt:TOPIC`; a refused payload is logged and never reaches the cycle.
+// Requests to the daemon (halt, pause, ...) are taken on the exogenous port
+// only: from the broker they are refused. Runs on the broker's thread,
+// which it gives a Prolog engine of its own.
+#include <chrono>
+#include <memory>
+#include <string>
+
+#include "em/exog_sink.hpp"
+
+namespace indigologd::cycle {
+
+class MqttMessageHandler {
+public:
+    struct Limits {
+        std::size_t max_term_chars = 64 * 1024;  // as the port's
+        std::size_t max_term_depth = 256;
+    };
+    MqttMessageHandler(em::ExogSink& sink, std::string prolog_dir);
+    MqttMessageHandler(em::ExogSink& sink, std::string prolog_dir, Limits limits);
+    ~MqttMessageHandler();
+
+    // Empty when the payload was queued; else why it was refused (logged).
+    std::string handle(const std::string& topic, const std::string& payload,
+                       std::chrono::steady_clock::time_point received);
+
+private:
+    em::ExogSink& sink_;
+    std::string prolog_dir_;
+    Limits limits_;
+    struct Prolog;
+    std::unique_ptr<Prolog> prolog_;
+};
+
+}  // namespace indigologd::cycle
