@@ -539,6 +539,7 @@ int run(const Options& options, const char* argv0) {
         if (!options.roll.empty()) call_projector("set_roll_policy", roll_policy_term(options.roll));
         route_names = install_routes(options.routes);
         if (!options.mqtt.empty()) mqtt_config = broker_config(options);
+        else if (!options.agent_name.empty()) log::warn("usage") << "--agent-name without --mqtt: no broker to be named on";
         else if (!options.checks.check && !options.checks.list_controllers && application_uses_mqtt())
             log::warn("mqtt") << "the application declares mqtt_subscribe/1 or mqtt_action/3, but no --mqtt "
                                  "broker is given: its messages never come and its mqtt actions fail";

@@ -195,7 +195,8 @@ void BrokerClient::run() {
                     const wire::AcceptBackoff::Retry retry = backoff.failed(now);
                     next_attempt_ = Clock::now() + retry.delay;
                     if (retry.log || !logged_down_) {
-                        log::warn(kLog) << "broker " << config_.address() << " unreachable; retrying in "
+                        log::warn(kLog) << "broker " << config_.address() << " unreachable ("
+                                        << last_failure_ << "); retrying in "
                                         << retry.delay.count() << " ms"
                                         << (retry.unlogged ? " (" + std::to_string(retry.unlogged) +
                                                                  " failed attempts not logged)"
@@ -288,7 +289,8 @@ void BrokerClient::begin_connect() {
                                              nullptr, properties);
     mosquitto_property_free_all(&properties);
     if (rc != MOSQ_ERR_SUCCESS) {
-        log::debug(kLog) << "connecting to " << config_.address() << ": " << error_text(rc);
+        last_failure_ = error_text(rc);
+        log::debug(kLog) << "connecting to " << config_.address() << ": " << last_failure_;
         return;  // still down: the caller backs off
     }
     phase_ = Phase::connecting;
@@ -418,8 +420,10 @@ void BrokerClient::handle_message(const struct mosquitto_message* message) {
                         << " bytes (more than " << config_.max_payload << ")";
         return;
     }
-    const std::string payload(static_cast<const char*>(message->payload),
-                              static_cast<std::size_t>(message->payloadlen));
+    const std::string payload = message->payload && message->payloadlen > 0
+                                    ? std::string(static_cast<const char*>(message->payload),
+                                                  static_cast<std::size_t>(message->payloadlen))
+                                    : std::string();
     try {
         if (on_message_) on_message_(topic, payload, received);
     } catch (const std::exception& error) {

@@ -134,6 +134,7 @@ private:
     std::chrono::steady_clock::time_point next_attempt_{};
     std::chrono::steady_clock::time_point next_status_poll_{};
     std::string last_status_;
+    std::string last_failure_;  // why the last connection attempt failed
     bool ever_up_ = false;
     bool logged_down_ = false;
 

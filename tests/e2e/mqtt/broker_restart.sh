@@ -18,7 +18,7 @@ start_agent asker domains/team/asker.pl
 asker=$AGENT_PID
 # All three questions are executed (queued) while there is no broker.
 wait_log asker "queued question(3) for team/questions (the broker is away)" 30
-grep -q "broker 127.0.0.1:$BROKER_PORT unreachable; retrying in" "$WORK/asker.err" \
+grep -q "broker 127.0.0.1:$BROKER_PORT unreachable (.*); retrying in" "$WORK/asker.err" \
     || fail "the asker did not log that the broker is unreachable"
 kill -0 "$answerer" 2>/dev/null || fail "the answerer died without its broker"
 
