@@ -633,6 +633,7 @@ int run(const Options& options, const char* argv0) {
                 handler.handle(topic, payload, received);
             });
         mqtt_client->set_status_source([&cycle] { return broker_status(cycle.status()); });
+        mqtt_client->set_thread_start([&handler] { handler.prepare(); });
         mqtt_device = std::make_unique<broker::BrokerDevice>(*mqtt_client);
         environment->attach_executor(broker::BrokerDevice::kName, mqtt_device.get());
         broker::BrokerClient& client = *mqtt_client;

@@ -179,6 +179,13 @@ void BrokerClient::stop(std::chrono::milliseconds grace) {
 
 void BrokerClient::run() {
     using Clock = std::chrono::steady_clock;
+    if (thread_start_) {
+        try {
+            thread_start_();
+        } catch (const std::exception& error) {
+            log::error(kLog) << "the broker's thread could not be prepared: " << error.what();
+        }
+    }
     wire::AcceptBackoff& backoff = backoff_;
     next_attempt_ = Clock::now();
     next_status_poll_ = Clock::now();

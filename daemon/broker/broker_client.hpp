@@ -69,6 +69,11 @@ public:
     // report is published (retained). Set before start().
     void set_status_source(StatusSource source);
 
+    // Runs first on the broker's thread (the daemon gives it its Prolog
+    // engine there, so that the first message costs no more than the
+    // next). Set before start().
+    void set_thread_start(std::function<void()> hook) { thread_start_ = std::move(hook); }
+
     // Starts the thread; the first connection is made there (a broker that
     // is not up yet is retried like one that went away).
     void start();
@@ -123,6 +128,7 @@ private:
     BrokerConfig config_;
     MessageHandler on_message_;
     StatusSource status_source_;
+    std::function<void()> thread_start_;
 
     // Broker thread only.
     wire::AcceptBackoff backoff_;  // between connection attempts

@@ -40,6 +40,18 @@ MqttMessageHandler::MqttMessageHandler(em::ExogSink& sink, std::string prolog_di
 
 MqttMessageHandler::~MqttMessageHandler() = default;
 
+void MqttMessageHandler::prepare() {
+    ensure_engine();
+    if (prolog_) return;
+    auto lookups = std::make_unique<Prolog>();
+    prolog::Frame frame;
+    term_t file = PL_new_term_ref();
+    const std::string path = prolog_dir_ + "/em/exog_port.pl";
+    PL_put_atom_chars(file, path.c_str());
+    if (!lookups->use_module.call(file)) throw prolog::PrologError("cannot load " + path);
+    prolog_ = std::move(lookups);
+}
+
 std::string MqttMessageHandler::handle(const std::string& topic, const std::string& payload,
                                        std::chrono::steady_clock::time_point received) {
     const auto refuse = [&](const std::string& why) {
@@ -47,16 +59,7 @@ std::string MqttMessageHandler::handle(const std::string& topic, const std::stri
         return why;
     };
     if (sink_.closed()) return refuse("the run has ended");
-    ensure_engine();
-    if (!prolog_) {
-        auto lookups = std::make_unique<Prolog>();
-        prolog::Frame frame;
-        term_t file = PL_new_term_ref();
-        const std::string path = prolog_dir_ + "/em/exog_port.pl";
-        PL_put_atom_chars(file, path.c_str());
-        if (!lookups->use_module.call(file)) throw prolog::PrologError("cannot load " + path);
-        prolog_ = std::move(lookups);
-    }
+    prepare();
     std::string kind, text;
     {
         prolog::Frame frame;

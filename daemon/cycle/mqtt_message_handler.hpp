@@ -25,6 +25,10 @@ public:
     MqttMessageHandler(em::ExogSink& sink, std::string prolog_dir, Limits limits);
     ~MqttMessageHandler();
 
+    // Gives the calling thread its engine and loads the checker now, not at
+    // the first message (call it on the broker's thread). Throws PrologError.
+    void prepare();
+
     // Empty when the payload was queued; else why it was refused (logged).
     std::string handle(const std::string& topic, const std::string& payload,
                        std::chrono::steady_clock::time_point received);

@@ -58,6 +58,7 @@ start_broker() {
     cat >"$WORK/broker/mosquitto.conf" <<CONF
 listener $BROKER_PORT 127.0.0.1
 allow_anonymous true
+set_tcp_nodelay true
 user $(id -un)
 persistence true
 persistence_location $WORK/broker/
