@@ -36,7 +36,8 @@ MqttMessageHandler::MqttMessageHandler(em::ExogSink& sink, std::string prolog_di
     : MqttMessageHandler(sink, std::move(prolog_dir), Limits{}) {}
 
 MqttMessageHandler::MqttMessageHandler(em::ExogSink& sink, std::string prolog_dir, Limits limits)
-    : sink_(sink), prolog_dir_(std::move(prolog_dir)), limits_(limits) {}
+    : sink_(sink), prolog_dir_(std::move(prolog_dir)), limits_(limits),
+      rate_(limits.messages_per_second, limits.burst) {}
 
 MqttMessageHandler::~MqttMessageHandler() = default;
 
@@ -59,6 +60,17 @@ std::string MqttMessageHandler::handle(const std::string& topic, const std::stri
         return why;
     };
     if (sink_.closed()) return refuse("the run has ended");
+    if (!rate_.allow(received)) {
+        // One line a second at most, however fast the flood.
+        ++over_rate_;
+        if (received - over_rate_logged_ >= std::chrono::seconds(1)) {
+            log::warn("mqtt") << "refused " << over_rate_ << " message(s) beyond " << limits_.messages_per_second
+                              << " a second (last on " << topic << ")";
+            over_rate_ = 0;
+            over_rate_logged_ = received;
+        }
+        return "more than " + std::to_string(static_cast<long>(limits_.messages_per_second)) + " messages a second";
+    }
     prepare();
     std::string kind, text;
     {

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "em/exog_sink.hpp"
+#include "exog/line_rate_limiter.hpp"
 
 namespace indigologd::cycle {
 
@@ -20,6 +21,10 @@ public:
     struct Limits {
         std::size_t max_term_chars = 64 * 1024;  // as the port's
         std::size_t max_term_depth = 256;
+        // As the port's --exog-rate: a publisher flooding the topics costs
+        // refusals (counted in the log), not a queue that grows.
+        double messages_per_second = 20000;
+        double burst = 20000;
     };
     MqttMessageHandler(em::ExogSink& sink, std::string prolog_dir);
     MqttMessageHandler(em::ExogSink& sink, std::string prolog_dir, Limits limits);
@@ -37,6 +42,9 @@ private:
     em::ExogSink& sink_;
     std::string prolog_dir_;
     Limits limits_;
+    exog::LineRateLimiter rate_;
+    long over_rate_ = 0;  // refused for the rate since the last log line
+    std::chrono::steady_clock::time_point over_rate_logged_{};
     struct Prolog;
     std::unique_ptr<Prolog> prolog_;
 };

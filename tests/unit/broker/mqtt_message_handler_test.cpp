@@ -101,6 +101,19 @@ TEST(MqttMessageHandler, OversizeAndDeepPayloadsAreRefused) {
     EXPECT_TRUE(sink.events().empty());
 }
 
+TEST(MqttMessageHandler, AFloodBeyondTheRateIsRefused) {
+    RecordingSink sink;
+    MqttMessageHandler::Limits limits;
+    limits.messages_per_second = 0.001;  // no token comes back during the test
+    limits.burst = 2;
+    MqttMessageHandler handler(sink, prolog::Runtime::prolog_dir(), limits);
+    const auto replies = handle_all(handler, {"thanks", "thanks", "thanks"});
+    EXPECT_EQ(replies[0], "");
+    EXPECT_EQ(replies[1], "");
+    EXPECT_NE(replies[2].find("messages a second"), std::string::npos) << replies[2];
+    EXPECT_EQ(sink.events().size(), 2u);
+}
+
 TEST(MqttMessageHandler, NothingIsTakenOnceTheRunHasEnded) {
     RecordingSink sink;
     sink.ended = true;
