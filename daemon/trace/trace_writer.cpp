@@ -114,7 +114,7 @@ void append_member(std::string& out, const char* key, const std::string& value) 
 }  // namespace
 
 void TraceWriter::record(const std::string& kind, nlohmann::ordered_json fields) {
-    if (!out_) return;
+    if (!enabled()) return;
     std::string text;
     for (auto& [key, value] : fields.items()) {
         if (key == "seq" || key == "time" || key == "kind") continue;  // the writer's own
@@ -132,6 +132,7 @@ void TraceWriter::append(const char* kind, const std::string& fields) {
         std::unique_lock<std::mutex> lock(mutex_);
         if (ended_ || failed_) return;
         const bool was_empty = buffer_.empty();
+        const std::size_t start = buffer_.size();
         buffer_ += "{\"seq\":";
         buffer_ += std::to_string(++seq_);
         buffer_ += ",\"time\":\"";
@@ -142,6 +143,11 @@ void TraceWriter::append(const char* kind, const std::string& fields) {
         buffer_ += "}\n";
         const bool end = std::strcmp(kind, "end") == 0;
         if (end) ended_ = true;
+        if (observer_) observer_(buffer_.substr(start, buffer_.size() - start - 1));
+        if (!out_) {
+            buffer_.clear();  // no file: the observer was all
+            return;
+        }
         if (end || seq_ == 1 || buffer_.size() >= 64 * 1024) {
             write_locked(&hook);
         } else if (was_empty) {
@@ -203,6 +209,12 @@ void TraceWriter::fail_locked(int error) {
     log::error("trace") << failure_;
 }
 
+void TraceWriter::set_observer(std::function<void(const std::string&)> observer) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    observer_ = std::move(observer);
+    has_observer_ = static_cast<bool>(observer_);
+}
+
 void TraceWriter::set_end_reason(const std::string& reason) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (end_reason_.empty()) end_reason_ = reason;
@@ -234,7 +246,7 @@ std::string TraceWriter::reopen() {
 
 void TraceWriter::action(const std::string& term, const std::string& device, long number,
                          const std::optional<std::string>& outcome) {
-    if (!out_) return;
+    if (!enabled()) return;
     // Formatted by hand: the cycle writes one per action.
     std::string fields;
     fields.reserve(64 + term.size());
@@ -247,7 +259,7 @@ void TraceWriter::action(const std::string& term, const std::string& device, lon
 
 void TraceWriter::exog(const std::string& term, const std::string& source,
                        std::chrono::system_clock::time_point arrived) {
-    if (!out_) return;
+    if (!enabled()) return;
     std::string fields;
     append_member(fields, "term", term);
     append_member(fields, "source", source);
@@ -256,14 +268,14 @@ void TraceWriter::exog(const std::string& term, const std::string& source,
 }
 
 void TraceWriter::system(const std::string& term) {
-    if (!out_) return;
+    if (!enabled()) return;
     std::string fields;
     append_member(fields, "term", term);
     append("system", fields);
 }
 
 void TraceWriter::device(const std::string& name, const std::string& event) {
-    if (!out_) return;
+    if (!enabled()) return;
     std::string fields;
     append_member(fields, "term", name);
     append_member(fields, "event", event);
@@ -271,7 +283,7 @@ void TraceWriter::device(const std::string& name, const std::string& event) {
 }
 
 void TraceWriter::end(const std::string& program, const std::string& status, long history_length) {
-    if (!out_) return;
+    if (!enabled()) return;
     nlohmann::ordered_json fields = {{"term", program}, {"status", status}, {"history_length", history_length}};
     {
         std::lock_guard<std::mutex> lock(mutex_);
