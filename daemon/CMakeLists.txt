@@ -4,6 +4,7 @@
 add_subdirectory(wire)
 add_subdirectory(em)
 add_subdirectory(exog)
+add_subdirectory(inspector)
 
 # Engine layer, cycle and trace: the daemon's library (unit tests link it too).
 file(GLOB INDIGOLOG_CORE_SOURCES CONFIGURE_DEPENDS
@@ -15,7 +16,7 @@ target_include_directories(indigolog_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(indigolog_core PUBLIC
     INDIGOLOGD_PROLOG_DIR="${INDIGOLOGD_PROLOG_DIR}"
     INDIGOLOGD_VERSION="${PROJECT_VERSION}")
-target_link_libraries(indigolog_core PUBLIC indigolog_em indigolog_exog swipl::libswipl
+target_link_libraries(indigolog_core PUBLIC indigolog_em indigolog_exog indigolog_inspector swipl::libswipl
                       nlohmann_json::nlohmann_json Threads::Threads)
 
 # The commit the daemon was configured from, for --version ("unknown" outside git).

@@ -21,10 +21,13 @@
 #include "cycle/cycle.hpp"
 #include "cycle/exog_port_handler.hpp"
 #include "cycle/exog_queue.hpp"
+#include "cycle/inspector_bridge.hpp"
+#include "cycle/inspector_feed.hpp"
 #include "cycle/sensing_script.hpp"
 #include "exog/exog_server.hpp"
 #include "em/environment_manager.hpp"
 #include "em/internal_device.hpp"
+#include "inspector/inspector.hpp"
 #include "log/log.hpp"
 #include "prolog/frame.hpp"
 #include "prolog/predicate.hpp"
@@ -55,6 +58,7 @@ struct Options {
     bool trace_append = false;  // --trace-append: add to the file instead of emptying it
     std::string log_level = "info";
     int exog_port = -1;  // off unless given
+    int http_port = -1;  // the inspector (issue 14): off unless given
     exog::ExogServerConfig exog_limits;
     double exog_idle_timeout = 300;  // seconds; 0: never
     cycle::AppCheckOptions checks;  // --check, --list-controllers (issue 12)
@@ -151,6 +155,12 @@ void add_options(CLI::App& app, Options& options) {
         ->group(output);
     app.add_flag("--trace-append", options.trace_append,
                  "Add to the --trace file instead of emptying it (each run begins with its start record)")
+        ->group(output);
+    app.add_option("--http-port", options.http_port,
+                   "Serve the inspector, a live web page and JSON API of the running agent "
+                   "(docs/inspector.md), on http://127.0.0.1:PORT/ (loopback only); 0 picks a free "
+                   "port, logged at start (default: off)")
+        ->check(CLI::Range(0, 65535))
         ->group(output);
     app.add_option("--log-level", options.log_level, "Logging on stderr: error, warn, info, debug")
         ->check(CLI::IsMember({"error", "warn", "info", "debug"}))
@@ -441,7 +451,7 @@ foreign_t pl_daemon_halt(term_t status_term) {
 // The trace's `start` record: version, files, controller (or program),
 // projector, pid and the ports (docs/trace.md).
 void write_start_record(trace::TraceWriter& trace, const Options& options, const em::EnvironmentManager& environment,
-                        const exog::ExogServer* exog_server) {
+                        const exog::ExogServer* exog_server, unsigned short http_port) {
     if (!trace.enabled()) return;
     std::string projector = options.projector;
     try {
@@ -457,6 +467,7 @@ void write_start_record(trace::TraceWriter& trace, const Options& options, const
     for (const std::string& file : options.files) files.push_back(std::filesystem::absolute(file).string());
     nlohmann::ordered_json ports = {{"em", environment.port()}};
     if (exog_server) ports["exog"] = exog_server->port();
+    if (http_port) ports["http"] = http_port;
     nlohmann::ordered_json fields = {{"term", "start"}, {"version", INDIGOLOGD_VERSION}, {"files", files}};
     if (!options.cycle.controller.empty()) fields["controller"] = options.cycle.controller;
     if (!options.cycle.program.empty()) fields["program"] = options.cycle.program;
@@ -556,10 +567,40 @@ int run(const Options& options, const char* argv0) {
             return kExitUsage;
         }
     }
+    // The inspector: its own handler (and so its own Prolog engine, on its
+    // HTTP thread) answers events as the port does; it sees every trace
+    // record from the start record on. Unhooked before it goes.
+    std::unique_ptr<cycle::ExogPortHandler> inspector_handler;
+    std::unique_ptr<cycle::InspectorBridge> inspector_bridge;
+    std::unique_ptr<inspector::Inspector> inspector;
+    std::unique_ptr<cycle::InspectorFeed> inspector_feed;
+    struct Unhook {
+        trace::TraceWriter& trace;
+        ~Unhook() { trace.set_listener({}); }
+    } unhook{*trace};
+    if (options.http_port >= 0) {
+        inspector::HttpServerConfig config;
+        config.port = static_cast<unsigned short>(options.http_port);
+        inspector_handler = std::make_unique<cycle::ExogPortHandler>(queue, cycle, prolog::Runtime::prolog_dir());
+        inspector_bridge = std::make_unique<cycle::InspectorBridge>(*inspector_handler, cycle, queue);
+        inspector = std::make_unique<inspector::Inspector>(config, *inspector_bridge);
+        inspector->devices().update("internal", "ready");
+        try {
+            inspector->start();
+        } catch (const std::exception& error) {
+            log::error("inspector") << "cannot listen on port " << options.http_port << ": " << error.what();
+            return kExitUsage;
+        }
+        trace->set_listener([target = inspector.get()](const nlohmann::ordered_json& record, const std::string& line) {
+            target->on_trace_record(record, line);
+        });
+        inspector_feed = std::make_unique<cycle::InspectorFeed>(*inspector);
+        cycle.set_inspector_feed(inspector_feed.get());
+    }
     // The first record says what runs, so that a trace read alone (or
     // appended to, --trace-append) tells which run its records belong to;
     // the devices start after it, so that their records follow it.
-    write_start_record(*trace, options, *environment, exog_server.get());
+    write_start_record(*trace, options, *environment, exog_server.get(), inspector ? inspector->port() : 0);
     try {
         start_devices(*environment, options.devices);
     } catch (const std::exception& error) {
@@ -567,8 +608,8 @@ int run(const Options& options, const char* argv0) {
         return kExitFault;
     }
     if (!settle_routes(options, route_names, *environment)) return kExitUsage;
-    // The internal device reports nothing: only the port and device processes wake a wait.
-    cycle.set_can_be_woken(exog_server != nullptr || !environment->device_names().empty());
+    // The internal device reports nothing: only the ports (exogenous, inspector) and device processes wake a wait.
+    cycle.set_can_be_woken(exog_server != nullptr || inspector != nullptr || !environment->device_names().empty());
     {
         std::lock_guard<std::recursive_mutex> lock(g_targets.mutex);
         g_targets.cycle = &cycle;
@@ -594,6 +635,10 @@ int run(const Options& options, const char* argv0) {
         if (code == 0 && g_halt.requested && g_halt.status != 0) code = kExitFailed;
     }
     if (exog_server) exog_server->stop();
+    if (inspector) {
+        trace->set_listener({});
+        inspector->stop();
+    }
     sensing.report_unconsumed(internal);
     if (trace->failed()) {
         log::error("indigologd") << "the run ended because " << trace->failure();

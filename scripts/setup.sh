@@ -10,6 +10,7 @@ packages=(
   libboost-dev nlohmann-json3-dev libcli11-dev
   cmake g++ make libgtest-dev libbenchmark-dev
   netcat-openbsd clang python3 python3-jsonschema   # nc and python3 for end-to-end tests (trace schema), clang for the fuzzer
+  chromium   # the inspector's browser test (headless, DevTools protocol; tests/e2e/inspector/browser.sh)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -38,7 +38,8 @@ foreach(script ${E2E_SCRIPTS})
   file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR}/e2e ${script})
   string(REGEX REPLACE "\\.sh$" "" rel ${rel})
   add_test(NAME e2e.${rel} COMMAND bash ${script} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  set_tests_properties(e2e.${rel} PROPERTIES TIMEOUT 300
+  # Exit 77: skipped (a test whose tool is absent says so, e.g. no chromium).
+  set_tests_properties(e2e.${rel} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77
       ENVIRONMENT "INDIGOLOGD=${CMAKE_BINARY_DIR}/indigologd;BUILD_DIR=${CMAKE_BINARY_DIR};SOURCE_DIR=${CMAKE_SOURCE_DIR}")
 endforeach()
 

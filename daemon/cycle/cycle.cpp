@@ -63,8 +63,7 @@ RunStatus Cycle::run(const CycleOptions& options) {
     RunStatus status = RunStatus::error;
     std::string reason;  // why the run failed or faulted: the `end` record's `reason`
     try {
-        while (iterate(status)) {
-        }
+        while (iterate(status)) publish_to_inspector();
     } catch (const PrologError& error) {
         // A stop request unwinds whatever Prolog was doing (halt/0 called by
         // the application throws out of its goal): the run was stopped.
@@ -162,8 +161,11 @@ bool Cycle::iterate(RunStatus& status) {
             return false;
         case StepKind::interrupted:
             return true;  // same configuration; the events enter the history next
-        case StepKind::trans:
-            return act(next_program, next_history);
+        case StepKind::trans: {
+            const bool go_on = act(next_program, next_history);
+            if (single_step_.exchange(false)) paused_ = true;  // the inspector's `step`
+            return go_on;
+        }
     }
     return false;
 }
@@ -293,12 +295,22 @@ Cycle::StepKind Cycle::compute_step(term_t next_program, term_t next_history) {
         explicit Watched(LongStepWatch& w) : watch(w) { watch.begin(); }
         ~Watched() { watch.end(); }
     } watched(step_watch_);
+    if (feed_) feed_->step_started();
+    bool counted = false;
+    struct Fed {  // the inspector learns the step's think time
+        InspectorFeed* feed;
+        bool& counted;
+        ~Fed() {
+            if (feed) feed->step_ended(counted);
+        }
+    } fed{feed_, counted};
     try {
         term_t final_args = PL_new_term_refs(2);
         prolog::put(final_args, program_);
         prolog::put(final_args + 1, history_);
         if (final_.call(final_args)) {
             queue_.end_step(interrupt_);
+            counted = true;
             return StepKind::final;
         }
         term_t trans_args = PL_new_term_refs(4);
@@ -306,6 +318,7 @@ Cycle::StepKind Cycle::compute_step(term_t next_program, term_t next_history) {
         prolog::put(trans_args + 1, history_);
         bool moved = trans_.call(trans_args);
         queue_.end_step(interrupt_);
+        counted = true;
         if (!moved) return StepKind::failed;
         prolog::put(next_program, trans_args + 2);
         prolog::put(next_history, trans_args + 3);
@@ -523,6 +536,7 @@ void Cycle::wait_for_exogenous_event() {
                                   "reports events): this wait lasts until SIGINT or SIGTERM";
     }
     waiting_ = true;
+    publish_to_inspector();
     // A debug request is served without ending the wait: only an event that
     // enters the history (or halt, abort, a stop) does.
     for (;;) {
@@ -540,6 +554,7 @@ void Cycle::hold_while_paused() {
         trace_.record("pause", {{"term", "pause"}, {"history_length", history_length_.load()}});
     }
     pause_logged_ = true;
+    publish_to_inspector();
     // Returns also for a request (halt, abort, debug), obeyed paused or not.
     queue_.wait_while([this] { return paused_.load() && !stop_requested(); });
     if (!paused_ && !stop_requested()) {
@@ -555,25 +570,13 @@ void Cycle::snapshot(term_t history) {
     std::string past = text_of(history);
     log::info("debug") << "program: " << program;
     log::info("debug") << "history: " << past;
-    // Fluent text -> value text: {"loc":"kitchen"}, from the projector's
-    // Fluent-Value pairs.
+    // Fluent text -> value text: {"loc":"kitchen"} (FluentReader, shared
+    // with the inspector).
     nlohmann::ordered_json fluents = nlohmann::ordered_json::object();
     try {
-        term_t args = PL_new_term_refs(2);
-        prolog::put(args, history);
-        if (debug_snapshot_.call(args)) {
-            term_t tail = PL_copy_term_ref(args + 1);
-            term_t pair = PL_new_term_ref();
-            term_t fluent = PL_new_term_ref();
-            term_t value = PL_new_term_ref();
-            while (PL_get_list(tail, pair, tail)) {
-                if (!PL_get_arg(1, pair, fluent) || !PL_get_arg(2, pair, value)) continue;
-                const std::string name = text_of(fluent);
-                const std::string reading = text_of(value);
-                log::info("debug") << "  " << name << " = " << reading;
-                fluents[name] = reading;
-            }
-        }
+        fluents = fluent_reader_.read(history, [](const std::string& name, const std::string& reading) {
+            log::info("debug") << "  " << name << " = " << reading;
+        });
     } catch (const PrologError& error) {
         log::warn("debug") << "no fluent snapshot: " << error.what();
     }
@@ -609,6 +612,12 @@ void Cycle::pause() {
 }
 
 void Cycle::resume() {
+    paused_ = false;
+    queue_.notify();
+}
+
+void Cycle::step_once() {
+    single_step_ = true;
     paused_ = false;
     queue_.notify();
 }

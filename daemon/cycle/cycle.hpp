@@ -15,6 +15,8 @@
 
 #include "cycle/cycle_control.hpp"
 #include "cycle/exog_queue.hpp"
+#include "cycle/fluent_reader.hpp"
+#include "cycle/inspector_feed.hpp"
 #include "cycle/long_step_watch.hpp"
 #include "cycle/run_status.hpp"
 #include "em/action_executor.hpp"
@@ -50,8 +52,12 @@ public:
     // process): when nothing can, a wait is said to be endless (a warning).
     void set_can_be_woken(bool can) { can_be_woken_ = can; }
 
+    // The inspector (--http-port) gets a snapshot after each step; none without.
+    void set_inspector_feed(InspectorFeed* feed) { feed_ = feed; }
+
     void pause() override;
     void resume() override;
+    void step_once() override;
     CycleStatus status() const override;
     void release_held_action() override { executor_.cancel_pending(); }
 
@@ -81,6 +87,9 @@ private:
     void pause_after_action();
     void hold_while_paused();
     void snapshot(term_t history);
+    void publish_to_inspector() {
+        if (feed_) feed_->publish(program_, history_, history_length_.load());
+    }
     void drop_from_history(term_t history, const char* request, term_t out);
     void note_action(const std::string& text, long count = 1);
     bool stop_requested() const { return stop_.load(); }
@@ -91,6 +100,8 @@ private:
     prolog::StepInterrupt interrupt_;
     CycleOptions options_;
     std::function<void()> on_finished_;
+    InspectorFeed* feed_ = nullptr;
+    std::atomic<bool> single_step_{false};  // pause after the next step
 
     term_t program_ = 0;  // live between steps, never copied: see iterate()
     term_t history_ = 0;
@@ -132,7 +143,7 @@ private:
     const prolog::Predicate application_action_{"transfinal", "application_action", 1};
     const prolog::Predicate wait_step_{"legacy_entry", "wait_step", 1};
     bool wait_step_available_ = true;
-    const prolog::Predicate debug_snapshot_{"projector", "debug_snapshot", 2};
+    const FluentReader fluent_reader_;
     const prolog::Predicate main_program_{"indigologd", "main_program", 3};
     const prolog::Predicate history_without_{"indigologd", "history_without", 3};
     const prolog::Predicate action_route_{"execution_info", "action_route", 3};

@@ -21,6 +21,8 @@ public:
     virtual ~CycleControl() = default;
     virtual void pause() = 0;    // before the next step (the daemon's break_exec)
     virtual void resume() = 0;
+    // One step, then a pause (the inspector's `step`): resumes if paused.
+    virtual void step_once() { resume(); }
     virtual CycleStatus status() const = 0;
     // A halt is on its way to the cycle: an action a device holds must not
     // keep it waiting (the action is recorded as not done).

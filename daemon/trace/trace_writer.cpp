@@ -38,7 +38,7 @@ std::string TraceWriter::iso8601(std::chrono::system_clock::time_point when) {
 }
 
 void TraceWriter::record(const std::string& kind, nlohmann::ordered_json fields) {
-    if (!out_) return;
+    if (!enabled()) return;
     std::function<void()> hook;
     {
         std::lock_guard<std::mutex> lock(mutex_);
@@ -49,8 +49,10 @@ void TraceWriter::record(const std::string& kind, nlohmann::ordered_json fields)
         for (auto& [key, value] : fields.items()) line[key] = value;
         // Term texts come from Prolog and the network: never let a bad byte stop the trace.
         std::string text = line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-        text += '\n';
+        if (listener_) listener_(line, text);
         if (kind == "end") ended_ = true;
+        if (!out_) return;
+        text += '\n';
         errno = 0;
         // Flushed per record: a reader follows the run, and a write error
         // (full disk, closed pipe) shows at the record that met it.
@@ -71,6 +73,12 @@ void TraceWriter::fail_locked(int error) {
 void TraceWriter::set_end_reason(const std::string& reason) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (end_reason_.empty()) end_reason_ = reason;
+}
+
+void TraceWriter::set_listener(Listener listener) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    has_listener_ = listener != nullptr;
+    listener_ = std::move(listener);
 }
 
 void TraceWriter::on_failure(std::function<void()> hook) {
@@ -97,7 +105,7 @@ std::string TraceWriter::reopen() {
 
 void TraceWriter::action(const std::string& term, const std::string& device, long number,
                          const std::optional<std::string>& outcome) {
-    if (!out_) return;
+    if (!enabled()) return;
     nlohmann::ordered_json fields = {{"term", term}, {"device", device}, {"n", number}};
     if (outcome) fields["outcome"] = *outcome;
     record("action", std::move(fields));
@@ -105,7 +113,7 @@ void TraceWriter::action(const std::string& term, const std::string& device, lon
 
 void TraceWriter::exog(const std::string& term, const std::string& source,
                        std::chrono::system_clock::time_point arrived) {
-    if (!out_) return;
+    if (!enabled()) return;
     record("exog", {{"term", term}, {"source", source}, {"arrived", iso8601(arrived)}});
 }
 
@@ -116,7 +124,7 @@ void TraceWriter::device(const std::string& name, const std::string& event) {
 }
 
 void TraceWriter::end(const std::string& program, const std::string& status, long history_length) {
-    if (!out_) return;
+    if (!enabled()) return;
     nlohmann::ordered_json fields = {{"term", program}, {"status", status}, {"history_length", history_length}};
     {
         std::lock_guard<std::mutex> lock(mutex_);

@@ -30,7 +30,16 @@ public:
     TraceWriter& operator=(const TraceWriter&) = delete;
     ~TraceWriter();
 
-    bool enabled() const { return out_ != nullptr; }
+    // True when records go somewhere: a file, stdout or a listener.
+    bool enabled() const { return out_ != nullptr || has_listener_.load(); }
+
+    // Every record, as written (the line without its newline), also goes to
+    // the listener (the inspector, --http-port), called under the writer's
+    // lock so in seq order; it must be short and never block. With a
+    // listener the writer numbers and hands on records even without a file.
+    // An empty listener removes it (waiting for a call under way to end).
+    using Listener = std::function<void(const nlohmann::ordered_json& record, const std::string& line)>;
+    void set_listener(Listener listener);
 
     void action(const std::string& term, const std::string& device, long number,
                 const std::optional<std::string>& outcome);
@@ -81,6 +90,8 @@ private:
     std::string failure_;
     std::atomic<bool> failed_{false};
     std::function<void()> on_failure_;
+    Listener listener_;
+    std::atomic<bool> has_listener_{false};
 };
 
 }  // namespace indigologd::trace
