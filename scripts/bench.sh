@@ -47,6 +47,7 @@ run step build/tests/bench/step_bench
 [ -x build/tests/bench/exog_ingest_bench ] && run exog build/tests/bench/exog_ingest_bench
 [ -f tests/bench/exog_ingest_daemon.sh ] && run exog_daemon bash tests/bench/exog_ingest_daemon.sh
 run interrupt bash tests/bench/interrupt_latency.sh
+run inspector bash tests/bench/inspector_overhead.sh
 # soak_rss_kb_100k, soak_rss_kb_1m (1.1M actions: minutes) and port_flood_rss_growth_kb.
 run soak bash tests/bench/soak_rss.sh soak
 run port_flood bash tests/bench/soak_rss.sh flood

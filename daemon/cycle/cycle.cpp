@@ -536,7 +536,7 @@ void Cycle::wait_for_exogenous_event() {
                                   "reports events): this wait lasts until SIGINT or SIGTERM";
     }
     waiting_ = true;
-    publish_to_inspector();
+    publish_to_inspector(true);
     // A debug request is served without ending the wait: only an event that
     // enters the history (or halt, abort, a stop) does.
     for (;;) {
@@ -554,7 +554,7 @@ void Cycle::hold_while_paused() {
         trace_.record("pause", {{"term", "pause"}, {"history_length", history_length_.load()}});
     }
     pause_logged_ = true;
-    publish_to_inspector();
+    publish_to_inspector(true);
     // Returns also for a request (halt, abort, debug), obeyed paused or not.
     queue_.wait_while([this] { return paused_.load() && !stop_requested(); });
     if (!paused_ && !stop_requested()) {

@@ -87,8 +87,9 @@ private:
     void pause_after_action();
     void hold_while_paused();
     void snapshot(term_t history);
-    void publish_to_inspector() {
-        if (feed_) feed_->publish(program_, history_, history_length_.load());
+    // idle: the cycle is about to wait (for an event, in a pause): always published.
+    void publish_to_inspector(bool idle = false) {
+        if (feed_) feed_->publish(program_, history_, history_length_.load(), idle);
     }
     void drop_from_history(term_t history, const char* request, term_t out);
     void note_action(const std::string& text, long count = 1);

@@ -19,7 +19,9 @@ void InspectorFeed::step_ended(bool counted) {
     ++steps_;
 }
 
-void InspectorFeed::publish(term_t program, term_t history, long history_length) {
+void InspectorFeed::publish(term_t program, term_t history, long history_length, bool idle) {
+    const auto begun = std::chrono::steady_clock::now();
+    if (!idle && begun < next_allowed_) return;
     prolog::Frame frame;  // nothing it makes outlives it
     auto snapshot = std::make_shared<inspector::Snapshot>();
     snapshot->program = prolog::text_of(program);
@@ -44,6 +46,8 @@ void InspectorFeed::publish(term_t program, term_t history, long history_length)
     snapshot->steps = steps_;
     snapshot->trace_seq = inspector_.ring().last_seq();
     inspector_.board().publish(std::move(snapshot));
+    const auto done = std::chrono::steady_clock::now();
+    next_allowed_ = done + (done - begun) * (kBudget - 1);
 }
 
 }  // namespace indigologd::cycle

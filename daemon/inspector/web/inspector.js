@@ -11,6 +11,7 @@
   let selectedSeq = null;      // the timeline row picked (null: follow the present)
   let state = null;
   let stateTimer = null;
+  let shownProgram = null;
 
   // What a record is, for the filters and colours.
   function category(r) {
@@ -64,6 +65,7 @@
       li.lastChild.appendChild(span);
     }
     li.addEventListener("click", () => select(r.seq === selectedSeq ? null : r.seq));
+    li.addEventListener("animationend", () => li.classList.remove("fresh"));
     applyFilter(li, r);
     return li;
   }
@@ -150,9 +152,84 @@
     $("history-length").textContent = state.history_length;
     const step = state.step || {};
     $("think").textContent = step.computing ? `${fmtMs(step.elapsed_ms)} (thinking)` : fmtMs(step.last_elapsed_ms);
-    $("program").textContent = state.program;
+    if (state.program !== shownProgram) {
+      shownProgram = state.program;
+      $("program").textContent = prettyProgram(state.program);
+      $("program").title = state.program;
+    }
     renderDevices(state.devices || []);
     if (selectedSeq === null) renderPresentFluents();
+  }
+
+  // The program's term text laid out by nesting: a subterm that fits on a
+  // line stays on one, a longer one has its arguments one per line. Quoted
+  // atoms and strings are kept whole.
+  function parseTerm(s) {
+    let i = 0;
+    function part() {  // a run of text and bracketed groups, up to , | or a closer
+      const parts = [];
+      let text = "";
+      while (i < s.length) {
+        const c = s[i];
+        if (c === "'" || c === '"' || c === "`") {
+          let j = i + 1;
+          while (j < s.length && s[j] !== c) j += s[j] === "\\" ? 2 : 1;
+          text += s.slice(i, j + 1);
+          i = j + 1;
+        } else if (c === "(" || c === "[" || c === "{") {
+          if (text) parts.push(text);
+          text = "";
+          const close = { "(": ")", "[": "]", "{": "}" }[c];
+          i++;
+          const kids = [];
+          const seps = [];
+          while (i < s.length) {
+            kids.push(part());
+            if (s[i] === "," || s[i] === "|") { seps.push(s[i]); i++; continue; }
+            if (s[i] === close) i++;
+            break;
+          }
+          parts.push({ open: c, close, kids, seps });
+        } else if (c === "," || c === "|" || c === ")" || c === "]" || c === "}") {
+          break;
+        } else {
+          text += c;
+          i++;
+        }
+      }
+      if (text) parts.push(text);
+      return parts;
+    }
+    const all = [];
+    while (i < s.length) {  // stray closers: keep them as text
+      all.push(...part());
+      if (i < s.length) all.push(s[i++]);
+    }
+    return all;
+  }
+
+  function flat(parts) {
+    return parts.map((p) => typeof p === "string" ? p
+      : p.open + p.kids.map((k, n) => flat(k) + (n < p.seps.length ? p.seps[n] : "")).join("") + p.close).join("");
+  }
+
+  function layout(parts, indent, width) {
+    if (indent.length + flat(parts).length <= width) return flat(parts);
+    return parts.map((p) => {
+      if (typeof p === "string") return p;
+      const inner = indent + "  ";
+      const kids = p.kids.map((k, n) => inner + layout(k, inner, width) + (n < p.seps.length ? p.seps[n] : ""));
+      return p.open + "\n" + kids.join("\n") + "\n" + indent + p.close;
+    }).join("");
+  }
+
+  function prettyProgram(text) {
+    if (!text || text.length > 20000) return text || "";
+    try {
+      return layout(parseTerm(text), "", 64);
+    } catch (e) {
+      return text;
+    }
   }
 
   function fmtMs(ms) {

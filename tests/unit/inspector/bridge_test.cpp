@@ -4,6 +4,10 @@
 // cycle as the port's do; `step` asks for one step.
 #include "cycle/inspector_bridge.hpp"
 #include "cycle/exog_queue.hpp"
+#include "cycle/inspector_feed.hpp"
+#include "prolog/frame.hpp"
+#include "prolog/predicate.hpp"
+#include "prolog/terms.hpp"
 #include "prolog/runtime.hpp"
 
 #include <gtest/gtest.h>
@@ -20,7 +24,12 @@ public:
         prolog::Runtime::initialize("unit_inspector");
         const std::string path = std::string(TEST_BINARY_DIR) + "/inspector_bridge_domain.pl";
         std::ofstream(path) << "exog_action(on(N)) :- integer(N).\n"
-                               "exog_action(heat).\n";
+                               "exog_action(heat).\n"
+                               "prim_fluent(lamp).\n"
+                               "initially(lamp, off).\n"
+                               "prim_action(flip).\n"
+                               "poss(flip, true).\n"
+                               "causes_val(flip, lamp, on, true).\n";
         prolog::Runtime::load_user_files({path});
     }
 };
@@ -103,6 +112,47 @@ TEST(InspectorBridge, ControlRequests) {
     queue.close();
     EXPECT_EQ(on_thread([&] { return bridge.exog("on(1)"); }), "error the run has ended");
     EXPECT_EQ(on_thread([&] { return bridge.control("step"); }), "error the run has ended");
+}
+
+class NoBackend : public inspector::InspectorBackend {
+public:
+    inspector::LiveStatus live() const override { return {}; }
+    std::string exog(std::string_view) override { return "error no"; }
+    std::string control(std::string_view) override { return "error no"; }
+};
+
+// What the cycle publishes: the program's text and the fluents as the
+// trace's debug records have them, kept per history length.
+TEST(InspectorFeed, PublishesProgramAndFluents) {
+    prolog::Frame frame;
+    const prolog::Predicate initialize("projector", "initializeDB", 0);
+    ASSERT_TRUE(initialize.call(0));
+    NoBackend backend;
+    inspector::Inspector inspector(inspector::HttpServerConfig{}, backend);
+    InspectorFeed feed(inspector);
+    term_t program = PL_new_term_ref();
+    term_t history = PL_new_term_ref();
+    prolog::parse_term("[flip, ?(lamp = on)]", program);
+    PL_put_nil(history);
+    feed.step_started();
+    feed.step_ended(true);
+    feed.publish(program, history, 0, true);
+    auto snapshot = inspector.board().latest();
+    ASSERT_TRUE(snapshot);
+    EXPECT_EQ(snapshot->program, "[flip,?(lamp=on)]");
+    EXPECT_EQ(snapshot->steps, 1);
+    ASSERT_TRUE(snapshot->fluents);
+    EXPECT_EQ(snapshot->fluents->dump(), R"({"lamp":"off"})");
+
+    prolog::parse_term("[?(lamp = on)]", program);
+    prolog::parse_term("[flip]", history);
+    feed.publish(program, history, 1, true);
+    snapshot = inspector.board().latest();
+    EXPECT_EQ(snapshot->history_length, 1);
+    EXPECT_EQ(snapshot->fluents->dump(), R"({"lamp":"on"})");
+    ASSERT_TRUE(inspector.board().fluents_at(0));
+    EXPECT_EQ((*inspector.board().fluents_at(0)->fluents)["lamp"], "off");
+    EXPECT_EQ((*inspector.board().fluents_at(1)->fluents)["lamp"], "on");
 }
 
 }  // namespace
