@@ -15,7 +15,12 @@ constexpr std::string_view kLog = "inspector";
 }  // namespace
 
 HttpServer::HttpServer(HttpServerConfig config, ApiRouter& router, RecordRing& ring)
-    : config_(std::move(config)), router_(router), ring_(ring), acceptor_(io_), accept_retry_(io_) {}
+    : config_(std::move(config)),
+      router_(router),
+      ring_(ring),
+      acceptor_(io_),
+      accept_retry_(io_),
+      stream_tick_(io_) {}
 
 HttpServer::~HttpServer() { stop(); }
 
@@ -32,8 +37,15 @@ void HttpServer::start() {
     acceptor_.listen(asio::socket_base::max_listen_connections);
     bound_port_ = acceptor_.local_endpoint().port();
     started_ = true;
-    // From the writer's thread: a post, never a wait.
-    ring_.on_append([this] { asio::post(io_, [this] { wake_streams(); }); });
+    // From the writer's thread, under the ring's lock: a post, never a wait;
+    // none while no stream would read it (re-armed at once then).
+    ring_.on_append([this] {
+        if (stream_count_.load() == 0) {
+            ring_.rearm();
+            return;
+        }
+        asio::post(io_, [this] { wake_streams(); });
+    });
     accept_next();
     thread_ = std::thread([this] {
         try {
@@ -104,9 +116,18 @@ void HttpServer::on_accept(const error_code& error, asio::ip::tcp::socket socket
 }
 
 void HttpServer::wake_streams() {
-    // Re-armed first: a record appended while the streams are pumped wakes
-    // them again.
-    ring_.rearm();
+    pump_streams();
+    // Records that come within the tick are sent at its end, in one go; the
+    // next record after it posts again.
+    stream_tick_.expires_after(kStreamTick);
+    stream_tick_.async_wait([this](const error_code& error) {
+        if (error) return;
+        ring_.rearm();
+        pump_streams();
+    });
+}
+
+void HttpServer::pump_streams() {
     std::vector<std::shared_ptr<HttpSession>> open;
     for (const auto& entry : sessions_)
         if (auto session = entry.second.lock()) open.push_back(std::move(session));
@@ -117,6 +138,7 @@ void HttpServer::close_everything() {
     error_code ignored;
     acceptor_.close(ignored);
     accept_retry_.cancel();
+    stream_tick_.cancel();
     std::vector<std::shared_ptr<HttpSession>> open;
     for (const auto& entry : sessions_)
         if (auto session = entry.second.lock()) open.push_back(std::move(session));

@@ -2,8 +2,10 @@
 // The inspector's HTTP server: Boost.Beast on an io_context and a thread of
 // its own, loopback only. Each connection is an HttpSession; ApiRouter says
 // what to answer. The live streams are woken when the RecordRing gets
-// records (one post per burst), never the other way round: nothing here
-// makes the cycle or the trace writer wait.
+// records, never the other way round: nothing here makes the cycle or the
+// trace writer wait. A wake-up is a post to this thread, so that the
+// writer's thread pays for one at most every kStreamTick (and none while no
+// stream is open), however fast records come.
 #include <boost/asio.hpp>
 
 #include <atomic>
@@ -42,10 +44,13 @@ public:
     bool admit_stream();
     void stream_closed() { --stream_count_; }
 
+    static constexpr std::chrono::milliseconds kStreamTick{20};
+
 private:
     void accept_next();
     void on_accept(const boost::system::error_code& error, boost::asio::ip::tcp::socket socket);
     void wake_streams();
+    void pump_streams();
     void close_everything();
 
     HttpServerConfig config_;
@@ -60,7 +65,8 @@ private:
     std::thread thread_;
     std::atomic<unsigned short> bound_port_{0};
     std::atomic<std::size_t> connection_count_{0};
-    std::size_t stream_count_ = 0;  // server thread
+    std::atomic<std::size_t> stream_count_{0};
+    boost::asio::steady_timer stream_tick_;
     bool started_ = false;
     bool stopped_ = false;
 };
