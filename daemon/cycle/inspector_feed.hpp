@@ -31,7 +31,7 @@ public:
     void publish(term_t program, term_t history, long history_length, bool idle);
 
     // Publishing may take 1/kBudget of the cycle's time at most (idle ones aside).
-    static constexpr int kBudget = 20;
+    static constexpr int kBudget = 50;
 
     // The program text shown is cut here (a program can be a large term).
     static constexpr std::size_t kProgramChars = 20000;
