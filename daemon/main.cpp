@@ -591,8 +591,8 @@ int run(const Options& options, const char* argv0) {
             log::error("inspector") << "cannot listen on port " << options.http_port << ": " << error.what();
             return kExitUsage;
         }
-        trace->set_listener([target = inspector.get()](const nlohmann::ordered_json& record, const std::string& line) {
-            target->on_trace_record(record, line);
+        trace->set_listener([target = inspector.get()](long seq, const std::string& kind, const std::string& line) {
+            target->on_trace_record(seq, kind, line);
         });
         inspector_feed = std::make_unique<cycle::InspectorFeed>(*inspector);
         cycle.set_inspector_feed(inspector_feed.get());

@@ -10,19 +10,17 @@ Inspector::Inspector(HttpServerConfig config, InspectorBackend& backend, Inspect
 
 Inspector::~Inspector() { server_.stop(); }
 
-void Inspector::on_trace_record(const nlohmann::ordered_json& record, const std::string& text) {
-    const auto seq = record.find("seq");
-    if (seq == record.end() || !seq->is_number_integer()) return;
-    const auto kind = record.find("kind");
-    if (kind != record.end() && kind->is_string()) {
+void Inspector::on_trace_record(long seq, const std::string& kind, const std::string& line) {
+    if (kind == "device" || kind == "end") {
+        const nlohmann::json record = nlohmann::json::parse(line, nullptr, false);
         auto field = [&](const char* name) {
-            const auto it = record.find(name);
+            const auto it = record.is_object() ? record.find(name) : record.end();
             return it != record.end() && it->is_string() ? it->get<std::string>() : std::string();
         };
-        if (*kind == "device") devices_.update(field("term"), field("event"), field("time"));
-        else if (*kind == "end") board_.set_ended(field("status"));
+        if (kind == "device") devices_.update(field("term"), field("event"), field("time"));
+        else board_.set_ended(field("status"));
     }
-    ring_.append(seq->get<long>(), text);
+    ring_.append(seq, line);
 }
 
 }  // namespace indigologd::inspector

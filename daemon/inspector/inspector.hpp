@@ -36,8 +36,9 @@ public:
     const ApiRouter& router() const { return router_; }
 
     // The trace writer's thread, in seq order: a record as the trace wrote
-    // it (`text` without the newline). Short: a copy into the ring.
-    void on_trace_record(const nlohmann::ordered_json& record, const std::string& text);
+    // it (`line` without the newline). Short: a copy into the ring (device
+    // and end records, rare, are also read for their fields).
+    void on_trace_record(long seq, const std::string& kind, const std::string& line);
 
     void start() { server_.start(); }
     void stop() { server_.stop(); }

@@ -49,7 +49,7 @@ void TraceWriter::record(const std::string& kind, nlohmann::ordered_json fields)
         for (auto& [key, value] : fields.items()) line[key] = value;
         // Term texts come from Prolog and the network: never let a bad byte stop the trace.
         std::string text = line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-        if (listener_) listener_(line, text);
+        if (listener_) listener_(seq_, kind, text);
         if (kind == "end") ended_ = true;
         if (!out_) return;
         text += '\n';

@@ -34,11 +34,12 @@ public:
     bool enabled() const { return out_ != nullptr || has_listener_.load(); }
 
     // Every record, as written (the line without its newline), also goes to
-    // the listener (the inspector, --http-port), called under the writer's
-    // lock so in seq order; it must be short and never block. With a
-    // listener the writer numbers and hands on records even without a file.
-    // An empty listener removes it (waiting for a call under way to end).
-    using Listener = std::function<void(const nlohmann::ordered_json& record, const std::string& line)>;
+    // the listener (the inspector, --http-port) with its seq and kind, called
+    // under the writer's lock so in seq order; it must be short and never
+    // block. With a listener the writer numbers and hands on records even
+    // without a file. An empty listener removes it (waiting for a call under
+    // way to end).
+    using Listener = std::function<void(long seq, const std::string& kind, const std::string& line)>;
     void set_listener(Listener listener);
 
     void action(const std::string& term, const std::string& device, long number,

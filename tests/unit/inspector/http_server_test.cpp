@@ -28,7 +28,7 @@ protected:
     }
     void record(long seq, const std::string& kind, const std::string& term) {
         nlohmann::ordered_json line = {{"seq", seq}, {"time", "2026-12-21T10:00:00.000Z"}, {"kind", kind}, {"term", term}};
-        inspector_->on_trace_record(line, line.dump());
+        inspector_->on_trace_record(seq, kind, line.dump());
     }
     unsigned short port() const { return inspector_->port(); }
 
