@@ -26,6 +26,8 @@
 #include "cycle/exog_port_handler.hpp"
 #include "cycle/exog_queue.hpp"
 #include "cycle/mqtt_message_handler.hpp"
+#include "cycle/inspector_bridge.hpp"
+#include "cycle/inspector_feed.hpp"
 #include "cycle/sensing_script.hpp"
 #include "exog/exog_server.hpp"
 #include "journal/app_identity.hpp"
@@ -34,6 +36,7 @@
 #include "journal/journal_sink.hpp"
 #include "em/environment_manager.hpp"
 #include "em/internal_device.hpp"
+#include "inspector/inspector.hpp"
 #include "log/log.hpp"
 #include "prolog/frame.hpp"
 #include "prolog/predicate.hpp"
@@ -66,6 +69,7 @@ struct Options {
     bool resume = false;        // --resume: start from the journal
     std::string log_level = "info";
     int exog_port = -1;  // off unless given
+    int http_port = -1;  // the inspector (issue 14): off unless given
     exog::ExogServerConfig exog_limits;
     double exog_idle_timeout = 300;  // seconds; 0: never
     cycle::AppCheckOptions checks;  // --check, --list-controllers (issue 12)
@@ -182,6 +186,12 @@ void add_options(CLI::App& app, Options& options) {
                  "Start from the --journal FILE of a run that crashed or stopped: its steps are replayed "
                  "(nothing sent), then the run goes on; no journal yet: a new run")
         ->needs(journal_option)
+        ->group(output);
+    app.add_option("--http-port", options.http_port,
+                   "Serve the inspector, a live web page and JSON API of the running agent "
+                   "(docs/inspector.md), on http://127.0.0.1:PORT/ (loopback only); 0 picks a free "
+                   "port, logged at start (default: off)")
+        ->check(CLI::Range(0, 65535))
         ->group(output);
     app.add_option("--log-level", options.log_level, "Logging on stderr: error, warn, info, debug")
         ->check(CLI::IsMember({"error", "warn", "info", "debug"}))
@@ -472,7 +482,7 @@ foreign_t pl_daemon_halt(term_t status_term) {
 // The trace's `start` record: version, files, controller (or program),
 // projector, pid and the ports (docs/trace.md).
 void write_start_record(trace::TraceWriter& trace, const Options& options, const em::EnvironmentManager& environment,
-                        const exog::ExogServer* exog_server) {
+                        const exog::ExogServer* exog_server, unsigned short http_port) {
     if (!trace.enabled()) return;
     std::string projector = options.projector;
     try {
@@ -488,6 +498,7 @@ void write_start_record(trace::TraceWriter& trace, const Options& options, const
     for (const std::string& file : options.files) files.push_back(std::filesystem::absolute(file).string());
     nlohmann::ordered_json ports = {{"em", environment.port()}};
     if (exog_server) ports["exog"] = exog_server->port();
+    if (http_port) ports["http"] = http_port;
     nlohmann::ordered_json fields = {{"term", "start"}, {"version", INDIGOLOGD_VERSION}, {"files", files}};
     if (!options.cycle.controller.empty()) fields["controller"] = options.cycle.controller;
     if (!options.cycle.program.empty()) fields["program"] = options.cycle.program;
@@ -640,12 +651,14 @@ int run(const Options& options, const char* argv0) {
     // go before the cycle's run returns, so that Prolog is never used after it.
     std::unique_ptr<cycle::ExogPortHandler> exog_handler;
     std::unique_ptr<exog::ExogServer> exog_server;
+    // What is answered `ok` (the port, the inspector's POST /api/exog) is
+    // journaled first when there is a journal.
+    em::ExogSink& port_sink = journal_sink ? static_cast<em::ExogSink&>(*journal_sink) : queue;
     if (options.exog_port >= 0) {
         exog::ExogServerConfig config = options.exog_limits;
         config.line_burst = config.lines_per_second;
         config.port = static_cast<unsigned short>(options.exog_port);
         config.idle_timeout = std::chrono::milliseconds(static_cast<long>(options.exog_idle_timeout * 1000));
-        em::ExogSink& port_sink = journal_sink ? static_cast<em::ExogSink&>(*journal_sink) : queue;
         exog_handler = std::make_unique<cycle::ExogPortHandler>(port_sink, cycle, prolog::Runtime::prolog_dir());
         exog_server = std::make_unique<exog::ExogServer>(config, *exog_handler);
         try {
@@ -684,10 +697,40 @@ int run(const Options& options, const char* argv0) {
             if (set) trace.set_observer({});
         }
     } forget_observer{*trace, mqtt_client != nullptr};
+    // The inspector: its own handler (and so its own Prolog engine, on its
+    // HTTP thread) answers events as the port does; it sees every trace
+    // record from the start record on. Unhooked before it goes.
+    std::unique_ptr<cycle::ExogPortHandler> inspector_handler;
+    std::unique_ptr<cycle::InspectorBridge> inspector_bridge;
+    std::unique_ptr<inspector::Inspector> inspector;
+    std::unique_ptr<cycle::InspectorFeed> inspector_feed;
+    struct Unhook {
+        trace::TraceWriter& trace;
+        ~Unhook() { trace.set_listener({}); }
+    } unhook{*trace};
+    if (options.http_port >= 0) {
+        inspector::HttpServerConfig config;
+        config.port = static_cast<unsigned short>(options.http_port);
+        inspector_handler = std::make_unique<cycle::ExogPortHandler>(port_sink, cycle, prolog::Runtime::prolog_dir());
+        inspector_bridge = std::make_unique<cycle::InspectorBridge>(*inspector_handler, cycle, queue);
+        inspector = std::make_unique<inspector::Inspector>(config, *inspector_bridge);
+        inspector->devices().update("internal", "ready");
+        try {
+            inspector->start();
+        } catch (const std::exception& error) {
+            log::error("inspector") << "cannot listen on port " << options.http_port << ": " << error.what();
+            return kExitUsage;
+        }
+        trace->set_listener([target = inspector.get()](long seq, const std::string& kind, const std::string& line) {
+            target->on_trace_record(seq, kind, line);
+        });
+        inspector_feed = std::make_unique<cycle::InspectorFeed>(*inspector);
+        cycle.set_inspector_feed(inspector_feed.get());
+    }
     // The first record says what runs, so that a trace read alone (or
     // appended to, --trace-append) tells which run its records belong to;
     // the devices start after it, so that their records follow it.
-    write_start_record(*trace, options, *environment, exog_server.get());
+    write_start_record(*trace, options, *environment, exog_server.get(), inspector ? inspector->port() : 0);
     try {
         start_devices(*environment, options.devices);
     } catch (const std::exception& error) {
@@ -695,8 +738,9 @@ int run(const Options& options, const char* argv0) {
         return kExitFault;
     }
     if (!settle_routes(options, route_names, *environment)) return kExitUsage;
-    // The internal device reports nothing: only the port and device processes wake a wait.
-    cycle.set_can_be_woken(exog_server != nullptr || mqtt_client != nullptr ||
+    // The internal device reports nothing: only the ports (exogenous, inspector),
+    // the broker and device processes wake a wait.
+    cycle.set_can_be_woken(exog_server != nullptr || inspector != nullptr || mqtt_client != nullptr ||
                            !environment->device_names().empty());
     {
         std::lock_guard<std::recursive_mutex> lock(g_targets.mutex);
@@ -733,6 +777,10 @@ int run(const Options& options, const char* argv0) {
         report.end_status = cycle::to_string(run_status);
         mqtt_client->publish_final_status(report);
         mqtt_client->stop();
+    }
+    if (inspector) {
+        trace->set_listener({});
+        inspector->stop();
     }
     sensing.report_unconsumed(internal);
     if (trace->failed()) {

@@ -11,6 +11,7 @@ packages=(
   cmake g++ make libgtest-dev libbenchmark-dev
   netcat-openbsd clang python3 python3-jsonschema   # nc and python3 for end-to-end tests (trace schema), clang for the fuzzer
   mosquitto mosquitto-clients libmosquitto-dev      # --mqtt: the client library; the broker and its clients for the tests
+  chromium   # the inspector's browser test (headless, DevTools protocol; tests/e2e/inspector/browser.sh)
 )
 missing=()
 for p in "${packages[@]}"; do

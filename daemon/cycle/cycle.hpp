@@ -15,6 +15,8 @@
 
 #include "cycle/cycle_control.hpp"
 #include "cycle/exog_queue.hpp"
+#include "cycle/fluent_reader.hpp"
+#include "cycle/inspector_feed.hpp"
 #include "cycle/long_step_watch.hpp"
 #include "cycle/run_status.hpp"
 #include "em/action_executor.hpp"
@@ -57,9 +59,12 @@ public:
     // --journal (docs/journal.md): what happens is journaled, and a resumed
     // journal is replayed first. Before run().
     void set_journal(journal::CycleJournal* journal) { journal_ = journal; }
+    // The inspector (--http-port) gets a snapshot after each step; none without.
+    void set_inspector_feed(InspectorFeed* feed) { feed_ = feed; }
 
     void pause() override;
     void resume() override;
+    void step_once() override;
     CycleStatus status() const override;
     void release_held_action() override { executor_.cancel_pending(); }
 
@@ -97,6 +102,10 @@ private:
     void pause_after_action();
     void hold_while_paused();
     void snapshot(term_t history);
+    // idle: the cycle is about to wait (for an event, in a pause): always published.
+    void publish_to_inspector(bool idle = false) {
+        if (feed_) feed_->publish(program_, history_, history_length_.load(), idle);
+    }
     void drop_from_history(term_t history, const char* request, term_t out);
     void note_action(const std::string& text, long count = 1);
     bool stop_requested() const { return stop_.load(); }
@@ -107,6 +116,8 @@ private:
     prolog::StepInterrupt interrupt_;
     CycleOptions options_;
     std::function<void()> on_finished_;
+    InspectorFeed* feed_ = nullptr;
+    std::atomic<bool> single_step_{false};  // pause after the next step
 
     term_t program_ = 0;  // live between steps, never copied: see iterate()
     term_t history_ = 0;
@@ -150,7 +161,7 @@ private:
     const prolog::Predicate application_action_{"transfinal", "application_action", 1};
     const prolog::Predicate wait_step_{"legacy_entry", "wait_step", 1};
     bool wait_step_available_ = true;
-    const prolog::Predicate debug_snapshot_{"projector", "debug_snapshot", 2};
+    const FluentReader fluent_reader_;
     const prolog::Predicate main_program_{"indigologd", "main_program", 3};
     const prolog::Predicate history_without_{"indigologd", "history_without", 3};
     const prolog::Predicate action_route_{"execution_info", "action_route", 3};

@@ -143,7 +143,11 @@ void TraceWriter::append(const char* kind, const std::string& fields) {
         buffer_ += "}\n";
         const bool end = std::strcmp(kind, "end") == 0;
         if (end) ended_ = true;
-        if (observer_) observer_(buffer_.substr(start, buffer_.size() - start - 1));
+        if (observer_ || listener_) {
+            const std::string line = buffer_.substr(start, buffer_.size() - start - 1);
+            if (observer_) observer_(line);
+            if (listener_) listener_(seq_, kind, line);
+        }
         if (!out_) {
             buffer_.clear();  // no file: the observer was all
             return;
@@ -207,6 +211,12 @@ void TraceWriter::fail_locked(int error) {
     failure_ = "cannot write the trace " + name_ + ": " + (error ? std::strerror(error) : "write error");
     failed_ = true;
     log::error("trace") << failure_;
+}
+
+void TraceWriter::set_listener(Listener listener) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    has_listener_ = listener != nullptr;
+    listener_ = std::move(listener);
 }
 
 void TraceWriter::set_observer(std::function<void(const std::string&)> observer) {

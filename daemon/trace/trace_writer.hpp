@@ -42,14 +42,20 @@ public:
     TraceWriter& operator=(const TraceWriter&) = delete;
     ~TraceWriter();
 
-    // A file to write, or an observer to tell (the broker, issue 16).
-    bool enabled() const { return out_ != nullptr || has_observer_.load(); }
+    // A file to write, or an observer or listener to tell (the broker, the inspector).
+    bool enabled() const { return out_ != nullptr || has_observer_.load() || has_listener_.load(); }
 
     // Called with every record's JSON text (no newline), in order, under the
     // writer's lock: it must only queue (the broker publishes each record on
     // its own thread). Records are made for it even without a trace file.
     // Any thread; an empty function removes it.
     void set_observer(std::function<void(const std::string&)> observer);
+
+    // The same for the inspector (--http-port), with the record's seq and
+    // kind: called under the writer's lock, so in seq order; it must be short
+    // and never block. An empty listener removes it.
+    using Listener = std::function<void(long seq, const std::string& kind, const std::string& line)>;
+    void set_listener(Listener listener);
 
     void action(const std::string& term, const std::string& device, long number,
                 const std::optional<std::string>& outcome);
@@ -113,6 +119,8 @@ private:
     std::function<void()> on_failure_;
     std::function<void(const std::string&)> observer_;
     std::atomic<bool> has_observer_{false};
+    Listener listener_;
+    std::atomic<bool> has_listener_{false};
     std::string buffer_;      // formatted records not written yet
     std::thread flusher_;     // started with the first buffered record
     std::condition_variable flusher_wake_;
