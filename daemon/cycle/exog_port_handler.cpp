@@ -1,5 +1,7 @@
 #include "cycle/exog_port_handler.hpp"
 
+#include "cycle/wall_time.hpp"
+
 #include "exog/exog_line_text.hpp"
 #include "log/log.hpp"
 #include "prolog/frame.hpp"
@@ -49,12 +51,6 @@ void put_options(term_t list, std::size_t max_length, std::size_t max_depth) {
 }
 
 constexpr const char* kRunEnded = "error the run has ended";
-
-std::chrono::system_clock::time_point wall_time_of(std::chrono::steady_clock::time_point received) {
-    const auto age = std::chrono::steady_clock::now() - received;
-    return std::chrono::system_clock::now() -
-           std::chrono::duration_cast<std::chrono::system_clock::duration>(age);
-}
 
 }  // namespace
 

@@ -1,5 +1,7 @@
 #include "cycle/mqtt_message_handler.hpp"
 
+#include "cycle/wall_time.hpp"
+
 #include <SWI-Prolog.h>
 
 #include "exog/exog_line_text.hpp"
@@ -17,12 +19,6 @@ namespace {
 void ensure_engine() {
     thread_local prolog::ThreadEngine engine;
     (void)engine;
-}
-
-std::chrono::system_clock::time_point wall_time_of(std::chrono::steady_clock::time_point received) {
-    const auto age = std::chrono::steady_clock::now() - received;
-    return std::chrono::system_clock::now() -
-           std::chrono::duration_cast<std::chrono::system_clock::duration>(age);
 }
 
 }  // namespace

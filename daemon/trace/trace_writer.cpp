@@ -1,5 +1,7 @@
 #include "trace/trace_writer.hpp"
 
+#include "wire/json_text.hpp"
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -73,35 +75,8 @@ namespace {
 // nlohmann-json, which replaces invalid UTF-8 (term texts come from Prolog
 // and the network: a bad byte never stops the trace).
 void append_string(std::string& out, const std::string& text) {
-    bool ascii = true;
-    for (const char c : text)
-        if (static_cast<unsigned char>(c) >= 0x80) ascii = false;
-    if (!ascii) {
+    if (!wire::append_json_string(out, text))
         out += nlohmann::json(text).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-        return;
-    }
-    out += '"';
-    for (const char c : text) {
-        switch (c) {
-            case '"': out += "\\\""; break;
-            case '\\': out += "\\\\"; break;
-            case '\b': out += "\\b"; break;
-            case '\f': out += "\\f"; break;
-            case '\n': out += "\\n"; break;
-            case '\r': out += "\\r"; break;
-            case '\t': out += "\\t"; break;
-            default:
-                if (static_cast<unsigned char>(c) < 0x20) {
-                    static const char* hex = "0123456789abcdef";
-                    out += "\\u00";
-                    out += hex[(c >> 4) & 15];
-                    out += hex[c & 15];
-                } else {
-                    out += c;
-                }
-        }
-    }
-    out += '"';
 }
 
 void append_member(std::string& out, const char* key, const std::string& value) {

@@ -1,5 +1,7 @@
 #include "wire/framing.hpp"
 
+#include "wire/json_text.hpp"
+
 #include <cerrno>
 #include <algorithm>
 #include <cstdlib>
@@ -370,36 +372,6 @@ std::string encode_modern(const Message& m) {
             return {};
     }
     return {};
-}
-
-// A JSON string as nlohmann-json's dump() writes it; false (nothing
-// written) for text with bytes beyond ASCII, whose UTF-8 nlohmann checks.
-bool append_json_string(std::string& out, std::string_view text) {
-    for (const char c : text)
-        if (static_cast<unsigned char>(c) >= 0x80) return false;
-    out += '"';
-    for (const char c : text) {
-        switch (c) {
-            case '"': out += "\\\""; break;
-            case '\\': out += "\\\\"; break;
-            case '\b': out += "\\b"; break;
-            case '\f': out += "\\f"; break;
-            case '\n': out += "\\n"; break;
-            case '\r': out += "\\r"; break;
-            case '\t': out += "\\t"; break;
-            default:
-                if (static_cast<unsigned char>(c) < 0x20) {
-                    static const char* hex = "0123456789abcdef";
-                    out += "\\u00";
-                    out += hex[(c >> 4) & 15];
-                    out += hex[c & 15];
-                } else {
-                    out += c;
-                }
-        }
-    }
-    out += '"';
-    return true;
 }
 
 // The members in nlohmann-json's order (std::map: sorted by key), written

@@ -13,12 +13,12 @@ if [ -z "$CLANG" ]; then
   exit 0
 fi
 wire=$SOURCE_DIR/daemon/wire
-sources=("$wire/term_text.cpp" "$wire/framing.cpp" "$wire/frame_decoder.cpp" "$SOURCE_DIR/tests/e2e/em/fuzz/fuzz_framing.cpp")
+sources=("$wire/term_text.cpp" "$wire/framing.cpp" "$wire/json_text.cpp" "$wire/frame_decoder.cpp" "$SOURCE_DIR/tests/e2e/em/fuzz/fuzz_framing.cpp")
 out=$BUILD_DIR/fuzz/fuzz_framing
 mkdir -p "$BUILD_DIR/fuzz/corpus"
 rebuild=0
 [ -x "$out" ] || rebuild=1
-for f in "${sources[@]}" "$wire"/term_text.hpp "$wire"/framing.hpp "$wire"/frame_decoder.hpp; do
+for f in "${sources[@]}" "$wire"/term_text.hpp "$wire"/framing.hpp "$wire"/frame_decoder.hpp "$wire"/json_text.hpp; do
   [ "$f" -nt "$out" ] && rebuild=1
 done
 if [ $rebuild = 1 ]; then
