@@ -117,6 +117,11 @@ std::optional<bool> peer_in_process_group(const std::string& peer_ip, unsigned s
     if (!inode) return std::nullopt;  // gone already, or no table: cannot tell
     if (*inode == 0) return false;    // an orphaned socket belongs to nobody
     const std::string target = "socket:[" + std::to_string(*inode) + "]";
+    // A socket the daemon's own process holds is never a device's: a fork
+    // copies the daemon's descriptors into the keeper until it closes them,
+    // so without this a connection made from inside the daemon in that
+    // window would look like the device's own.
+    if (holds_inode(std::to_string(::getpid()), target)) return false;
     // First the group leader and its descendants (/proc/PID/task/TID/children):
     // a device is the keeper's child or grandchild, so this finds it
     // without reading every process of the machine.
