@@ -5,6 +5,7 @@
 #include "prolog/runtime.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <fstream>
@@ -42,11 +43,12 @@ class PrologDomain : public ::testing::Environment {
 public:
     void SetUp() override {
         prolog::Runtime::initialize("unit_broker");
-        const std::string path = std::string(TEST_BINARY_DIR) + "/mqtt_handler_domain.pl";
+        const std::string path = std::string(TEST_BINARY_DIR) + "/mqtt_handler_domain_" + std::to_string(::getpid()) + ".pl";  // one per test process: ctest runs them side by side
         std::ofstream(path) << "exog_action(answer(N, _)) :- integer(N).\n"
                                "exog_action(thanks).\n"
                                "fly(me) :- halt(7).\n";  // would end the test if ever called
         prolog::Runtime::load_user_files({path});
+        std::remove(path.c_str());
     }
 };
 const auto* const g_domain = ::testing::AddGlobalTestEnvironment(new PrologDomain);

@@ -8,6 +8,7 @@
 #include "test_client.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <cstdio>
@@ -67,12 +68,13 @@ class PrologDomain : public ::testing::Environment {
 public:
     void SetUp() override {
         prolog::Runtime::initialize("unit_exog");
-        const std::string path = std::string(TEST_BINARY_DIR) + "/exog_port_handler_domain.pl";
+        const std::string path = std::string(TEST_BINARY_DIR) + "/exog_port_handler_domain_" + std::to_string(::getpid()) + ".pl";  // one per test process: ctest runs them side by side
         std::ofstream(path) << "exog_action(on(N)) :- integer(N).\n"
                                "exog_action(heat).\n"
                                "exog_action(e(_)).\n"
                                "fly(me) :- halt(7).\n";  // would end the test if ever called
         prolog::Runtime::load_user_files({path});
+        std::remove(path.c_str());
     }
 };
 const auto* const g_domain = ::testing::AddGlobalTestEnvironment(new PrologDomain);

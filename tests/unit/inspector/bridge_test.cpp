@@ -11,6 +11,7 @@
 #include "prolog/runtime.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <thread>
@@ -22,7 +23,7 @@ class PrologDomain : public ::testing::Environment {
 public:
     void SetUp() override {
         prolog::Runtime::initialize("unit_inspector");
-        const std::string path = std::string(TEST_BINARY_DIR) + "/inspector_bridge_domain.pl";
+        const std::string path = std::string(TEST_BINARY_DIR) + "/inspector_bridge_domain_" + std::to_string(::getpid()) + ".pl";  // one per test process: ctest runs them side by side
         std::ofstream(path) << "exog_action(on(N)) :- integer(N).\n"
                                "exog_action(heat).\n"
                                "prim_fluent(lamp).\n"
@@ -31,6 +32,7 @@ public:
                                "poss(flip, true).\n"
                                "causes_val(flip, lamp, on, true).\n";
         prolog::Runtime::load_user_files({path});
+        std::remove(path.c_str());
     }
 };
 const auto* const g_domain = ::testing::AddGlobalTestEnvironment(new PrologDomain);
