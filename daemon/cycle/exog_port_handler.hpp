@@ -6,6 +6,7 @@
 // whatever the program); pause/resume/status are asked of the cycle directly.
 // Once the run has ended every line is answered `error the run has ended`.
 #include "cycle/cycle_control.hpp"
+#include "cycle/exog_line_check.hpp"
 #include "exog/exog_line_handler.hpp"
 #include "em/exog_sink.hpp"
 
@@ -35,11 +36,6 @@ public:
                             std::chrono::steady_clock::time_point received) override;
 
 private:
-    struct Decision {
-        std::string kind;  // "action", "system" or "error"
-        std::string text;
-    };
-    Decision decide(std::string_view line);
     std::string system_request(const std::string& name,
                                std::chrono::steady_clock::time_point received);
     // false: the run has ended, the event was not taken.
@@ -49,11 +45,8 @@ private:
 
     em::ExogSink& sink_;
     CycleControl& control_;
-    std::string prolog_dir_;
     Limits limits_;
-    // Looked up on the calling thread at the first line, once the engine exists.
-    struct Prolog;
-    std::unique_ptr<Prolog> prolog_;
+    ExogLineCheck check_;
 };
 
 }  // namespace indigologd::cycle

@@ -16,38 +16,19 @@ namespace indigologd::cycle {
 
 namespace {
 
-void ensure_engine() {
-    thread_local prolog::ThreadEngine engine;
-    (void)engine;
-}
 
 }  // namespace
-
-struct MqttMessageHandler::Prolog {
-    prolog::Predicate use_module{"user", "use_module", 1};
-    prolog::Predicate exog_line{"exog_port", "exog_line", 4};
-};
 
 MqttMessageHandler::MqttMessageHandler(em::ExogSink& sink, std::string prolog_dir)
     : MqttMessageHandler(sink, std::move(prolog_dir), Limits{}) {}
 
 MqttMessageHandler::MqttMessageHandler(em::ExogSink& sink, std::string prolog_dir, Limits limits)
-    : sink_(sink), prolog_dir_(std::move(prolog_dir)), limits_(limits),
+    : sink_(sink), limits_(limits), check_(std::move(prolog_dir), limits.max_term_chars, limits.max_term_depth),
       rate_(limits.messages_per_second, limits.burst) {}
 
 MqttMessageHandler::~MqttMessageHandler() = default;
 
-void MqttMessageHandler::prepare() {
-    ensure_engine();
-    if (prolog_) return;
-    auto lookups = std::make_unique<Prolog>();
-    prolog::Frame frame;
-    term_t file = PL_new_term_ref();
-    const std::string path = prolog_dir_ + "/em/exog_port.pl";
-    PL_put_atom_chars(file, path.c_str());
-    if (!lookups->use_module.call(file)) throw prolog::PrologError("cannot load " + path);
-    prolog_ = std::move(lookups);
-}
+void MqttMessageHandler::prepare() { check_.prepare(); }
 
 std::string MqttMessageHandler::handle(const std::string& topic, const std::string& payload,
                                        std::chrono::steady_clock::time_point received) {
@@ -67,22 +48,9 @@ std::string MqttMessageHandler::handle(const std::string& topic, const std::stri
         }
         return "more than " + std::to_string(static_cast<long>(limits_.messages_per_second)) + " messages a second";
     }
-    prepare();
-    std::string kind, text;
-    {
-        prolog::Frame frame;
-        term_t args = PL_new_term_refs(4);
-        if (!PL_put_chars(args, PL_STRING | REP_UTF8, payload.size(), payload.data()))
-            throw prolog::PrologError("Prolog is out of stack");
-        term_t options = PL_new_term_ref();
-        const std::string list = "[max_length(" + std::to_string(limits_.max_term_chars) + "),max_depth(" +
-                                 std::to_string(limits_.max_term_depth) + ")]";
-        prolog::parse_term(list, options);
-        prolog::put(args + 3, options);
-        if (!prolog_->exog_line.call(args)) throw prolog::PrologError("exog_port:exog_line/4 failed");
-        kind = prolog::atomic_text(args + 1);
-        text = prolog::atomic_text(args + 2);
-    }
+    const ExogLineCheck::Decision decision = check_.decide(payload);
+    const std::string& kind = decision.kind;
+    const std::string& text = decision.text;
     if (kind == "system")
         return refuse("`" + text + "` is a request to the daemon, taken on the exogenous port only");
     if (kind != "action") return refuse(text);

@@ -11,6 +11,7 @@
 #include <memory>
 #include <string>
 
+#include "cycle/exog_line_check.hpp"
 #include "em/exog_sink.hpp"
 #include "exog/line_rate_limiter.hpp"
 
@@ -40,13 +41,11 @@ public:
 
 private:
     em::ExogSink& sink_;
-    std::string prolog_dir_;
     Limits limits_;
+    ExogLineCheck check_;
     exog::LineRateLimiter rate_;
     long over_rate_ = 0;  // refused for the rate since the last log line
     std::chrono::steady_clock::time_point over_rate_logged_{};
-    struct Prolog;
-    std::unique_ptr<Prolog> prolog_;
 };
 
 }  // namespace indigologd::cycle
