@@ -67,6 +67,7 @@ struct Options {
     bool trace_append = false;  // --trace-append: add to the file instead of emptying it
     std::string journal_path;   // --journal: the write-ahead journal (docs/journal.md)
     bool resume = false;        // --resume: start from the journal
+    long journal_compact = 10000;  // --journal-compact: records between snapshots; 0: never
     std::string log_level = "info";
     int exog_port = -1;  // off unless given
     int http_port = -1;  // the inspector (issue 14): off unless given
@@ -185,6 +186,12 @@ void add_options(CLI::App& app, Options& options) {
     app.add_flag("--resume", options.resume,
                  "Start from the --journal FILE of a run that crashed or stopped: its steps are replayed "
                  "(nothing sent), then the run goes on; no journal yet: a new run")
+        ->needs(journal_option)
+        ->group(output);
+    app.add_option("--journal-compact", options.journal_compact,
+                   "Compact the --journal every N records (a snapshot of the run replaces what it "
+                   "stands for, so the file stays small and a resume replays at most N records); 0: never")
+        ->check(CLI::NonNegativeNumber)
         ->needs(journal_option)
         ->group(output);
     app.add_option("--http-port", options.http_port,
@@ -607,6 +614,7 @@ int run(const Options& options, const char* argv0) {
             run_journal = options.resume && exists
                               ? journal::CycleJournal::resume(options.journal_path, identity, queue)
                               : journal::CycleJournal::start(options.journal_path, identity, queue);
+            run_journal->set_compaction(options.journal_compact);
             journal_sink = std::make_unique<journal::JournalSink>(*run_journal, queue);
         } catch (const std::exception& error) {
             log::error("journal") << "cannot " << (options.resume ? "resume: " : "start the journal: ") << error.what();

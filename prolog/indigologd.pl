@@ -19,6 +19,7 @@ load an application and pick the program to run. The cycle itself is C++.
 :- use_module(em/execution_info, []).
 :- use_module(legacy/legacy, []).
 :- use_module(daemon/halt, []).
+:- use_module(daemon/run_snapshot, []).
 :- dynamic checks_loaded/0, source_dir/1.
 % check/check (--check, controllers, why a run failed, --sensing) is loaded
 % by load_checks/0 when first needed: most runs start without it.

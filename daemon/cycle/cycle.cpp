@@ -56,6 +56,7 @@ RunStatus Cycle::run(const CycleOptions& options) {
     try {
         if (!initialize_db_.call(0)) throw PrologError("the projector's initializeDB/0 failed");
         start_main_program(true);
+        restore_from_snapshot();
     } catch (...) {
         queue_.close();  // no run: the port takes no event it could not keep
         throw;
@@ -143,6 +144,7 @@ bool Cycle::iterate(RunStatus& status) {
     Frame frame;
     frame.keep();
     roll_forward(must_roll_);
+    compact_journal();  // here the history is short, and no event is half-taken
     absorb_exogenous_events();
     if (halt_requested_) {
         log::info("cycle") << "halt requested on the exogenous port: ending the run";
@@ -608,6 +610,57 @@ void Cycle::seed_random_choices() {
         !PL_put_int64(args + 1, static_cast<int64_t>(journal_->seed() + step_)))
         throw PrologError("out of stack");
     nb_setval_.call(args);
+}
+
+void Cycle::compact_journal() {
+    if (!journal_ || paused_ || halt_requested_ || abort_requested_ || !journal_->compaction_due()) return;
+    Frame frame;
+    term_t args = PL_new_term_refs(3);
+    prolog::put(args, program_);
+    prolog::put(args + 1, history_);
+    if (!snapshot_text_.call(args)) throw PrologError("run_snapshot:snapshot_text/3 failed");
+    term_t text = PL_new_term_ref();
+    if (!PL_get_arg(1, args + 2, text)) throw PrologError("run_snapshot:snapshot_text/3: no result");
+    char* chars = nullptr;
+    size_t length = 0;
+    if (!PL_get_nchars(text, &length, &chars, CVT_ATOM | CVT_STRING | REP_UTF8)) {
+        journal_->refuse_snapshots(text_of(args + 2));
+        return;
+    }
+    std::string state(chars, length);
+    if (prolog::functor_name(args + 2) != "ok") {
+        journal_->refuse_snapshots(state);
+        return;
+    }
+    journal::RunSnapshot snapshot;
+    snapshot.step = step_;
+    snapshot.state = std::move(state);
+    snapshot.counters = {{"domain_actions", domain_actions_},
+                         {"exogenous_entries", exogenous_entries_},
+                         {"system_entries", system_entries_},
+                         {"system_handled", system_handled_},
+                         {"history_length", history_length_.load()}};
+    journal_->compact(snapshot);
+}
+
+void Cycle::restore_from_snapshot() {
+    const journal::RunSnapshot* snapshot = journal_ ? journal_->resumed_snapshot() : nullptr;
+    if (!snapshot) return;
+    term_t args = PL_new_term_refs(3);
+    if (!PL_put_chars(args, PL_STRING | REP_UTF8, snapshot->state.size(), snapshot->state.c_str()))
+        throw PrologError("out of stack");
+    if (!restore_snapshot_.call(args)) throw PrologError("run_snapshot:restore_snapshot/3 failed");
+    prolog::put(program_, args + 1);
+    prolog::put(history_, args + 2);
+    step_ = snapshot->step;
+    const nlohmann::ordered_json& counters = snapshot->counters;
+    domain_actions_ = counters.value("domain_actions", 0L);
+    exogenous_entries_ = counters.value("exogenous_entries", 0L);
+    system_entries_ = counters.value("system_entries", 0L);
+    system_handled_ = counters.value("system_handled", 0L);
+    history_length_ = counters.value("history_length", 0L);
+    log::info("journal") << "restored the snapshot of step " << step_ << " (" << history_length_.load()
+                         << " history entries)";
 }
 
 void Cycle::pause_after_action() {

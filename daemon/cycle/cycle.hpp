@@ -92,6 +92,10 @@ private:
     // journaled (docs/journal.md). False: it was not executed.
     bool resolve_uncertain(const em::ActionOrder& order, em::ActionOutcome& result);
     void seed_random_choices();
+    // --journal: between steps, hands the journal a snapshot when one is due;
+    // --resume: starts from the journal's snapshot (docs/journal.md).
+    void compact_journal();
+    void restore_from_snapshot();
     // as_given: the --program text when there is one; else proc(main, _).
     void start_main_program(bool as_given);
     void note_interrupt();
@@ -170,6 +174,8 @@ private:
     const prolog::Predicate nb_setval_{"system", "nb_setval", 2};
     const prolog::Predicate current_predicate_{"system", "current_predicate", 1};
     const prolog::Predicate journal_recover_{"user", "journal_recover", 2};
+    const prolog::Predicate snapshot_text_{"run_snapshot", "snapshot_text", 3};
+    const prolog::Predicate restore_snapshot_{"run_snapshot", "restore_snapshot", 3};
 };
 
 }  // namespace indigologd::cycle

@@ -62,12 +62,23 @@ std::unique_ptr<CycleJournal> CycleJournal::resume(const std::string& path, cons
     std::set<long> absorbed_ids;
     std::map<long, em::ExogEvent> accepted;  // by id, in order
     std::vector<std::string> kept{contents.header.dump()};
+    std::map<long, std::string> retained;  // the accepted events still to serve
     std::map<long, std::size_t> open_action;  // step -> entry of its action, awaiting an outcome
     for (std::size_t i = 0; i < contents.records.size(); ++i) {
         const nlohmann::ordered_json& record = contents.records[i];
         const std::string kind = record.value("kind", std::string());
         const long step = record.value("step", 0L);
-        if (kind == "exog") {
+        if (kind == "snapshot") {
+            // Everything before it is in it (a compaction writes it right
+            // after the header).
+            journal->has_snapshot_ = true;
+            journal->snapshot_.step = step;
+            journal->snapshot_.state = record.value("state", std::string());
+            journal->snapshot_.counters = record.value("counters", nlohmann::ordered_json::object());
+            journal->entries_.clear();
+            open_action.clear();
+            kept.resize(1);
+        } else if (kind == "exog") {
             accepted.emplace(record.value("seq", 0L), event_of(record));
             accepted.rbegin()->second.journal_id = record.value("seq", 0L);
         } else if (kind == "absorb") {
@@ -98,15 +109,18 @@ std::unique_ptr<CycleJournal> CycleJournal::resume(const std::string& path, cons
     for (auto& [id, event] : accepted) {
         if (absorbed_ids.count(id)) continue;
         journal->pending_.push_back(event);
-        kept.push_back(JournalWriter::line_of(id, "exog", {{"term", event.text}, {"source", event.source}}));
+        retained.emplace(id, JournalWriter::line_of(id, "exog", {{"term", event.text}, {"source", event.source}}));
     }
+    journal->carried_records_ = static_cast<long>(kept.size() + retained.size()) - (journal->has_snapshot_ ? 2 : 1);
     // An action left without outcome before another step was journaled
     // cannot happen (the next intent is written after the outcome); only the
     // last one may be uncertain.
-    journal->writer_ = std::make_unique<JournalWriter>(path, kept, contents.last_seq + 1);
+    journal->writer_ = std::make_unique<JournalWriter>(path, kept, contents.last_seq + 1, retained);
     journal->replay_finished_ = false;
-    log::info("journal") << "resuming from " << path << ": " << journal->entries_.size()
-                         << " recorded steps to replay, " << journal->pending_.size()
+    log::info("journal") << "resuming from " << path << ": "
+                         << (journal->has_snapshot_ ? "a snapshot at step " + std::to_string(journal->snapshot_.step) + ", "
+                                                    : std::string())
+                         << journal->entries_.size() << " recorded steps to replay, " << journal->pending_.size()
                          << " accepted events still to serve";
     return journal;
 }
@@ -163,6 +177,9 @@ ReplayedAction CycleJournal::replay_action(long step, const std::string& term) {
 
 void CycleJournal::absorbed(long step, const std::vector<em::ExogEvent>& entered) {
     if (entered.empty()) return;
+    // In the history now: a compaction no longer needs their own records.
+    for (const em::ExogEvent& event : entered)
+        if (event.journal_id > 0) writer_->release(event.journal_id);
     nlohmann::ordered_json events = nlohmann::ordered_json::array();
     for (const em::ExogEvent& event : entered) {
         nlohmann::ordered_json item = {{"term", event.text}, {"source", event.source}};
@@ -199,7 +216,39 @@ void CycleJournal::system(long step, const std::string& term) {
 void CycleJournal::end(const std::string& status) { writer_->append_durable("end", {{"status", status}}); }
 
 long CycleJournal::accept(const em::ExogEvent& event) {
-    return writer_->append("exog", {{"term", event.text}, {"source", event.source}});
+    return writer_->append("exog", {{"term", event.text}, {"source", event.source}}, true);
+}
+
+bool CycleJournal::compaction_due() const {
+    if (compact_every_ <= 0 || snapshots_refused_ || !replay_finished_) return false;
+    const long records = writer_->appended_since_compaction() + carried_records_;
+    // After a failure, wait for as many records again before trying.
+    if (failed_compaction_at_ >= 0 && records < failed_compaction_at_ + compact_every_) return false;
+    return records >= compact_every_;
+}
+
+void CycleJournal::compact(const RunSnapshot& snapshot) {
+    const long before = writer_->size_bytes();
+    const long records = writer_->appended_since_compaction() + carried_records_;
+    try {
+        writer_->compact("snapshot", {{"step", snapshot.step}, {"counters", snapshot.counters}, {"state", snapshot.state}});
+    } catch (const std::runtime_error& error) {
+        failed_compaction_at_ = records;
+        log::warn("journal") << "compaction failed, the journal is kept as it was: " << error.what();
+        return;
+    }
+    failed_compaction_at_ = -1;
+    carried_records_ = 0;
+    unsynced_internal_ = 0;  // the snapshot is durable, and everything it stands for
+    ++compactions_;
+    log::debug("journal") << "compacted at step " << snapshot.step << ": " << records << " records, " << before
+                          << " bytes -> " << writer_->size_bytes() << " bytes";
+}
+
+void CycleJournal::refuse_snapshots(const std::string& reason) {
+    if (snapshots_refused_) return;
+    snapshots_refused_ = true;
+    log::warn("journal") << "no compaction for this run, the journal keeps every step: " << reason;
 }
 
 }  // namespace indigologd::journal

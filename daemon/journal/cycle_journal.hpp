@@ -14,6 +14,11 @@
 // events instead of the devices and the queue. Nothing is sent. When the
 // replay reaches the journal's end the run goes on live; the events that
 // were answered `ok` but had not entered the history are queued again then.
+//
+// Compaction: every so many records the cycle hands over a snapshot of
+// the run (its program, history and database, as text), and the file is
+// replaced by its header, the snapshot and the accepted events still to
+// serve. A resume restores the snapshot and replays only what followed.
 #include <memory>
 #include <optional>
 #include <string>
@@ -27,6 +32,13 @@
 #include "journal/journal_writer.hpp"
 
 namespace indigologd::journal {
+
+// A snapshot of the run (run_snapshot.pl's text) and the cycle's counters at `step`.
+struct RunSnapshot {
+    long step = 0;
+    std::string state;
+    nlohmann::ordered_json counters = nlohmann::ordered_json::object();
+};
 
 struct ReplayedAction {
     bool has_outcome = false;  // false: sent before the crash, outcome never journaled
@@ -78,6 +90,22 @@ public:
     // For the log: what the resume found.
     long replayed_actions() const { return replayed_actions_; }
 
+    // Compaction. `records`: compact once this many records were appended
+    // since the last snapshot (0: never).
+    void set_compaction(long records) { compact_every_ = records; }
+    // Cycle thread: a snapshot is due (live, not refused).
+    bool compaction_due() const;
+    // Cycle thread, between steps: replaces the file by the snapshot and
+    // what it still needs. A failure to write it is logged, the old file
+    // kept, and tried again later.
+    void compact(const RunSnapshot& snapshot);
+    // The run's state cannot be saved (`reason`, logged once): the journal
+    // keeps the whole run.
+    void refuse_snapshots(const std::string& reason);
+    long compactions() const { return compactions_; }
+    // Resumed: the snapshot to restore before the replay (none: nullptr).
+    const RunSnapshot* resumed_snapshot() const { return has_snapshot_ ? &snapshot_ : nullptr; }
+
 private:
     struct Entry {
         enum class Kind { absorb, action } kind;
@@ -99,6 +127,13 @@ private:
     long replayed_actions_ = 0;
     static constexpr int kInternalBatch = 128;
     int unsynced_internal_ = 0;
+    long compact_every_ = 0;
+    long carried_records_ = 0;  // kept after the snapshot by the resume's rewrite
+    bool snapshots_refused_ = false;
+    long compactions_ = 0;
+    long failed_compaction_at_ = -1;  // records appended when it last failed
+    bool has_snapshot_ = false;
+    RunSnapshot snapshot_;
 };
 
 }  // namespace indigologd::journal

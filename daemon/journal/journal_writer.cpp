@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
@@ -36,6 +37,29 @@ void sync_directory(const std::string& path) {
     ::close(fd);
 }
 
+// Writes `data` to `path`.tmp, syncs it and renames it over `path`: the
+// file is the old one or the new one, whatever happens.
+void replace_file(const std::string& path, const std::string& data) {
+    const std::string tmp = path + ".tmp";
+    int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0) throw std::runtime_error("cannot open the journal " + tmp + ": " + std::strerror(errno));
+    try {
+        write_fd(fd, data);
+        if (::fdatasync(fd) != 0) throw std::system_error(errno, std::generic_category());
+    } catch (const std::system_error& error) {
+        ::close(fd);
+        ::unlink(tmp.c_str());
+        throw std::runtime_error("cannot write the journal " + tmp + ": " + error.code().message());
+    }
+    ::close(fd);
+    if (::rename(tmp.c_str(), path.c_str()) != 0) {
+        const int error = errno;
+        ::unlink(tmp.c_str());
+        throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + std::strerror(error));
+    }
+    sync_directory(path);
+}
+
 }  // namespace
 
 std::string JournalWriter::line_of(long seq, const std::string& kind, const nlohmann::ordered_json& fields) {
@@ -45,24 +69,20 @@ std::string JournalWriter::line_of(long seq, const std::string& kind, const nloh
     return line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
-JournalWriter::JournalWriter(const std::string& path, const std::vector<std::string>& lines, long next_seq)
-    : path_(path), next_seq_(next_seq), appended_(next_seq - 1), synced_(next_seq - 1) {
-    const std::string tmp = path + ".tmp";
-    int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (fd < 0) throw std::runtime_error("cannot open the journal " + tmp + ": " + std::strerror(errno));
-    try {
-        std::string data;
-        for (const std::string& line : lines) data += line + '\n';
-        write_fd(fd, data);
-        if (::fdatasync(fd) != 0) throw std::system_error(errno, std::generic_category());
-    } catch (const std::system_error& error) {
-        ::close(fd);
-        throw std::runtime_error("cannot write the journal " + tmp + ": " + error.code().message());
-    }
-    ::close(fd);
-    if (::rename(tmp.c_str(), path.c_str()) != 0)
-        throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + std::strerror(errno));
-    sync_directory(path);
+JournalWriter::JournalWriter(const std::string& path, const std::vector<std::string>& lines, long next_seq,
+                             const std::map<long, std::string>& retained)
+    : path_(path),
+      next_seq_(next_seq),
+      appended_(next_seq - 1),
+      synced_(next_seq - 1),
+      header_(lines.empty() ? std::string() : lines.front()),
+      retained_(retained),
+      base_seq_(next_seq - 1) {
+    std::string data;
+    for (const std::string& line : lines) data += line + '\n';
+    for (const auto& [seq, line] : retained) data += line + '\n';
+    replace_file(path, data);
+    written_bytes_ = static_cast<long>(data.size());
     fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
     if (fd_ < 0) throw std::runtime_error("cannot open the journal " + path + ": " + std::strerror(errno));
 }
@@ -76,14 +96,61 @@ JournalWriter::~JournalWriter() {
     if (fd_ >= 0) ::close(fd_);
 }
 
-long JournalWriter::append(const std::string& kind, const nlohmann::ordered_json& fields) {
+long JournalWriter::append(const std::string& kind, const nlohmann::ordered_json& fields, bool retained) {
+    std::string line = line_of(0, kind, fields);  // formatted outside the lock, seq patched in below
     std::lock_guard<std::mutex> lock(mutex_);
     if (!failure_.empty()) throw std::runtime_error(failure_);
     const long seq = next_seq_++;
-    buffer_ += line_of(seq, kind, fields);
+    line.replace(line.find("\"seq\":0") + 6, 1, std::to_string(seq));
+    if (retained) retained_.emplace(seq, line);
+    buffer_ += line;
     buffer_ += '\n';
     appended_ = seq;
     return seq;
+}
+
+void JournalWriter::release(long seq) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    retained_.erase(seq);
+}
+
+long JournalWriter::compact(const std::string& kind, const nlohmann::ordered_json& fields) {
+    std::string record = line_of(0, kind, fields);
+    std::unique_lock<std::mutex> lock(mutex_);
+    if (!failure_.empty()) throw std::runtime_error(failure_);
+    // Not while another thread writes to the old file: its lines would be
+    // lost with it (they are in the new file if retained, or obsolete).
+    synced_changed_.wait(lock, [this] { return !syncing_; });
+    const long seq = next_seq_;
+    record.replace(record.find("\"seq\":0") + 6, 1, std::to_string(seq));
+    std::string data = header_ + '\n' + record + '\n';
+    for (const auto& [retained_seq, line] : retained_) data += line + '\n';
+    replace_file(path_, data);  // throws with nothing changed
+    ++next_seq_;
+    const int fd = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+    if (fd < 0) {
+        failure_ = "cannot open the journal " + path_ + " after compacting it: " + std::strerror(errno);
+        synced_changed_.notify_all();
+        throw std::runtime_error(failure_);
+    }
+    ::close(fd_);
+    fd_ = fd;
+    buffer_.clear();
+    appended_ = synced_ = base_seq_ = seq;
+    written_bytes_ = static_cast<long>(data.size());
+    ++syncs_;
+    synced_changed_.notify_all();
+    return seq;
+}
+
+long JournalWriter::size_bytes() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return written_bytes_;
+}
+
+long JournalWriter::appended_since_compaction() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return appended_ - base_seq_;
 }
 
 void JournalWriter::sync(long seq) {
@@ -101,19 +168,24 @@ void JournalWriter::sync(long seq) {
         std::string data;
         data.swap(buffer_);
         const long target = appended_;
+        const int fd = fd_;  // compact() waits for this sync before it replaces fd_
         lock.unlock();
         int error = 0;
         try {
-            write_fd(fd_, data);
-            if (::fdatasync(fd_) != 0) error = errno;
+            write_fd(fd, data);
+            if (::fdatasync(fd) != 0) error = errno;
         } catch (const std::system_error& e) {
             error = e.code().value();
         }
         lock.lock();
         syncing_ = false;
         ++syncs_;
-        if (error) failure_ = "cannot write the journal " + path_ + ": " + std::strerror(error);
-        else synced_ = target;
+        if (error) {
+            failure_ = "cannot write the journal " + path_ + ": " + std::strerror(error);
+        } else {
+            synced_ = std::max(synced_, target);
+            written_bytes_ += static_cast<long>(data.size());
+        }
         synced_changed_.notify_all();
     }
 }

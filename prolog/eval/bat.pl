@@ -63,6 +63,17 @@ database too, so rolling never changes what a program does.
     warned_missing/1,     % a fluent found without a value (warned once)
     initialized/0.
 
+% The rolled database is part of a run's state, for the journal's
+% snapshots (prolog/daemon/run_snapshot.pl); the caches are not.
+:- multifile run_snapshot:state_predicate/1, run_snapshot:state_flag/1.
+run_snapshot:state_predicate(bat:db_val/2).
+run_snapshot:state_predicate(bat:db_gval/3).
+run_snapshot:state_predicate(bat:db_executed/2).
+run_snapshot:state_predicate(bat:db_sensed/2).
+run_snapshot:state_predicate(bat:db_general/0).
+run_snapshot:state_predicate(bat:warned_missing/1).
+run_snapshot:state_flag(bat_last_stop).
+
 %!  default_roll_policy(-Policy) is det.
 %
 %   The policy used when the domain gives no roll_parameters/3 and none

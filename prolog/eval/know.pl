@@ -88,6 +88,15 @@ of the run; executed actions, last outcomes and the last action are kept.
     warned_missing/1,     % a fluent found without an initial value (warned once)
     initialized/0.
 
+% The progressed database is part of a run's state, for the journal's
+% snapshots (prolog/daemon/run_snapshot.pl); the caches are not.
+:- multifile run_snapshot:state_predicate/1.
+run_snapshot:state_predicate(know:db_pv/3).
+run_snapshot:state_predicate(know:db_executed/1).
+run_snapshot:state_predicate(know:db_sensed/2).
+run_snapshot:state_predicate(know:db_last/1).
+run_snapshot:state_predicate(know:warned_missing/1).
+
 %!  default_roll_policy(-Policy) is det.
 %
 %   roll(0, 0, 0): the database is progressed through every action before

@@ -40,6 +40,11 @@ the whole run (history_position/2) can be compared across rolls.
 
 selected(bat).
 
+% The count of actions rolled past (history_position/2) is part of a run's
+% state, for the journal's snapshots (prolog/daemon/run_snapshot.pl).
+:- multifile run_snapshot:state_flag/1.
+run_snapshot:state_flag(projector_rolled).
+
 %!  set_projector(+Name) is det.
 %
 %   Select the projector module Name (`bat`, `know`, ...), loading

@@ -45,6 +45,12 @@ the devices load_device/3 names.
 
 :- dynamic agent/3, posted/2, outcome/2.
 
+% A Prolog agent's state is its thread's stack: the journal cannot save
+% it in a snapshot (prolog/daemon/run_snapshot.pl), and keeps the whole run.
+:- multifile run_snapshot:refuses/1.
+run_snapshot:refuses('a Prolog agent (legacy_prolog_agent) keeps its state in its own thread') :-
+    agent(_, _, _).
+
 :- public agent_application/1, agent_action/1.
 
 %!  agent_application(-Goal) is semidet.

@@ -38,5 +38,11 @@ while [ $kills -lt 24 ] && [ $SECONDS -lt $deadline ]; do
   uncertain=$((uncertain + $(cat "$E2E_TMP/$tag".*.trace | grep -c '"kind":"uncertain"' || true)))
 done
 [ $kills -ge 20 ] || fail "only $kills kill points in the time allowed"
+if [ -n "${JOURNAL_ARGS:-}" ]; then
+  # Compacted (count_kill_compacted.sh): resumes started from snapshots.
+  from_snapshot=$(cat "$E2E_TMP"/r*.log | grep -c 'restored the snapshot of step' || true)
+  [ "$from_snapshot" -ge 3 ] || fail "only $from_snapshot resumes started from a snapshot with $JOURNAL_ARGS"
+  echo "$from_snapshot resumes started from a snapshot"
+fi
 echo "$round runs, $kills SIGKILLs, $uncertain uncertain actions resolved"
 pass "SIGKILL at $kills random moments, --resume: every action executed exactly once"

@@ -1,7 +1,8 @@
 // The write-ahead journal on real files: records written and read back, a
 // torn last line ignored, a corrupt or foreign journal refused, group commit
 // (every record up to a synced seq is in the file, in seq order), and the
-// replay cursor of a resumed journal.
+// replay cursor of a resumed journal; compaction (a snapshot replaces the
+// records it stands for, the accepted events still to serve are kept).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -202,6 +203,119 @@ TEST_F(JournalTest, ResumeReplaysStepsAndServesAcceptedEvents) {
     std::vector<em::ExogEvent> pending = queue.take_all();
     ASSERT_EQ(pending.size(), 1u);
     EXPECT_EQ(pending[0].text, "arrive(2)");
+}
+
+TEST_F(JournalTest, CompactionKeepsTheHeaderTheSnapshotAndTheRetainedRecords) {
+    JournalWriter writer(path_, {JournalWriter::line_of(1, "header", {{"format", 1}})}, 2);
+    for (int i = 0; i < 50; ++i) writer.append("action", {{"step", i}, {"term", "a"}});
+    const long kept = writer.append("exog", {{"term", "kept"}}, true);
+    const long served = writer.append("exog", {{"term", "served"}}, true);
+    writer.release(served);
+    writer.sync(served);
+    EXPECT_EQ(writer.appended_since_compaction(), 52);
+    const long before = writer.size_bytes();
+    const long snapshot = writer.compact("snapshot", {{"step", 50}, {"state", "s"}});
+    EXPECT_GT(snapshot, served);
+    EXPECT_EQ(writer.appended_since_compaction(), 0);
+    EXPECT_LT(writer.size_bytes(), before / 5);
+    writer.append_durable("action", {{"step", 51}, {"term", "b"}});
+    const journal::JournalContents read = journal::read_journal(path_);
+    EXPECT_EQ(read.header.value("format", 0), 1);
+    ASSERT_EQ(read.records.size(), 3u) << slurp(path_);
+    EXPECT_EQ(read.records[0]["kind"], "snapshot");
+    EXPECT_EQ(read.records[0]["seq"].get<long>(), snapshot);
+    EXPECT_EQ(read.records[1]["term"], "kept");
+    EXPECT_EQ(read.records[1]["seq"].get<long>(), kept) << "a retained record keeps its seq (its id)";
+    EXPECT_EQ(read.records[2]["term"], "b");
+    EXPECT_EQ(read.last_seq, snapshot + 1);
+    EXPECT_FALSE(std::filesystem::exists(path_ + ".tmp"));
+}
+
+TEST_F(JournalTest, CompactionWhileEventsArriveLosesNoAcceptedEvent) {
+    JournalWriter writer(path_, {JournalWriter::line_of(1, "header", {{"format", 1}})}, 2);
+    std::atomic<bool> done{false};
+    std::vector<long> accepted;
+    std::thread port([&] {
+        for (int i = 0; i < 300; ++i) {
+            // As the port does: appended retained, synced before its `ok`.
+            const long seq = writer.append("exog", {{"term", "e(" + std::to_string(i) + ")"}}, true);
+            writer.sync(seq);
+            accepted.push_back(seq);
+        }
+        done = true;
+    });
+    int compactions = 0;
+    while (!done.load()) {
+        writer.append("action", {{"term", "a"}});
+        writer.compact("snapshot", {{"state", std::to_string(compactions)}});
+        ++compactions;
+    }
+    port.join();
+    const journal::JournalContents read = journal::read_journal(path_);
+    std::set<long> in_file;
+    for (const auto& record : read.records)
+        if (record["kind"] == "exog") in_file.insert(record["seq"].get<long>());
+    for (long seq : accepted) EXPECT_TRUE(in_file.count(seq)) << "accepted event " << seq << " lost";
+    EXPECT_EQ(in_file.size(), accepted.size());
+    std::printf("%d compactions while 300 events arrived\n", compactions);
+}
+
+TEST_F(JournalTest, ResumeStartsFromTheSnapshotAndKeepsEventsToServe) {
+    {
+        cycle::ExogQueue queue;
+        auto j = CycleJournal::start(path_, identity(), queue);
+        j->set_compaction(4);
+        journal::JournalSink sink(*j, queue);
+        j->before_action(1, order("incr"));
+        j->after_action(1, "incr", "ok");
+        em::ExogEvent a;
+        a.text = "arrive(1)";
+        a.source = "port";
+        ASSERT_TRUE(sink.offer(a));  // accepted, not in the history at the snapshot
+        EXPECT_FALSE(j->compaction_due());
+        j->before_action(2, order("incr"));
+        j->after_action(2, "incr", "ok");
+        ASSERT_TRUE(j->compaction_due());
+        journal::RunSnapshot snapshot;
+        snapshot.step = 2;
+        snapshot.state = "state-at-2";
+        snapshot.counters = {{"domain_actions", 2}};
+        j->compact(snapshot);
+        EXPECT_EQ(j->compactions(), 1);
+        EXPECT_FALSE(j->compaction_due());
+        j->before_action(3, order("look"));
+        j->after_action(3, "look", "7");
+        std::vector<em::ExogEvent> taken = queue.take_all();
+        ASSERT_EQ(taken.size(), 1u);
+        j->absorbed(3, taken);
+        j->before_action(4, order("incr"));  // sent, then the crash
+    }
+    cycle::ExogQueue queue;
+    auto j = CycleJournal::resume(path_, identity(), queue);
+    const journal::RunSnapshot* snapshot = j->resumed_snapshot();
+    ASSERT_NE(snapshot, nullptr);
+    EXPECT_EQ(snapshot->step, 2);
+    EXPECT_EQ(snapshot->state, "state-at-2");
+    EXPECT_EQ(snapshot->counters.value("domain_actions", 0), 2);
+    ASSERT_TRUE(j->replaying());
+    journal::ReplayedAction look = j->replay_action(3, "look");
+    EXPECT_EQ(look.outcome, "7");
+    std::vector<em::ExogEvent> events = j->replay_events(3);
+    ASSERT_EQ(events.size(), 1u) << "the event kept by the compaction entered the history after it";
+    EXPECT_EQ(events[0].text, "arrive(1)");
+    EXPECT_FALSE(j->replay_action(4, "incr").has_outcome);
+    EXPECT_FALSE(j->replaying());
+    EXPECT_EQ(queue.size(), 0u) << "arrive(1) is served once, by the replay";
+}
+
+TEST_F(JournalTest, RefusedSnapshotsMeanNoCompaction) {
+    cycle::ExogQueue queue;
+    auto j = CycleJournal::start(path_, identity(), queue);
+    j->set_compaction(1);
+    j->before_action(1, order("incr"));
+    ASSERT_TRUE(j->compaction_due());
+    j->refuse_snapshots("a Prolog agent");
+    EXPECT_FALSE(j->compaction_due());
 }
 
 }  // namespace

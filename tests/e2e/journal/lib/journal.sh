@@ -8,8 +8,9 @@ DOMAIN="$JDIR/count.pl"
 # start_run TAG DELAY [ARGS...]: the daemon in the background (DAEMON_PID),
 # journal $E2E_TMP/TAG.journal, device log $E2E_TMP/TAG.device, device pid in
 # $E2E_TMP/TAG.pid; each start appends its stderr to TAG.log and writes
-# TAG.N.trace.
+# TAG.N.trace. JOURNAL_ARGS (e.g. --journal-compact 6) are added to every start.
 STARTS=0
+read -r -a JOURNAL_EXTRA <<<"${JOURNAL_ARGS:-}"
 start_run() {
   local tag=$1 delay=$2; shift 2
   STARTS=$((STARTS + 1))
@@ -17,7 +18,7 @@ start_run() {
   "$INDIGOLOGD" "$DOMAIN" --journal "$E2E_TMP/$tag.journal" --resume \
       --trace "$E2E_TMP/$tag.$STARTS.trace" \
       --device "counter=bash $JDIR/counter_device.sh {host} {port} $E2E_TMP/$tag.device $E2E_TMP/$tag.pid $delay" \
-      "$@" 2>>"$E2E_TMP/$tag.log" </dev/null &
+      "${JOURNAL_EXTRA[@]}" "$@" 2>>"$E2E_TMP/$tag.log" </dev/null &
   DAEMON_PID=$!
 }
 
