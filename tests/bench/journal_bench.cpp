@@ -4,9 +4,15 @@
 // same process (journal_baseline_step_us, journal_step_ratio). The journal
 // is written on the build directory's disk: fdatasync is real work there.
 //
-// resume_ms_100k: milliseconds from reading a journal of 100 000 actions to
-// the first live action (the whole replay). The journal is the loop's own,
-// extended to 100k steps by the pattern the run with the journal wrote.
+// The journaled loops compact the journal as the daemon does by default
+// (--journal-compact 10000).
+//
+// resume_ms_100k: milliseconds from reading the journal of a run of 100 000
+// actions (compacted as by default: a snapshot and what followed it) to the
+// first live action. resume_ms_100k_uncompacted: the same from a journal
+// that kept all 100 000 actions (--journal-compact 0: the whole replay);
+// that journal is the loop's own, extended to 100k steps by the pattern
+// the run with the journal wrote.
 //
 // journal_sync_us: median microseconds of one durable append (write +
 // fdatasync) on the build directory's disk: what an action to a device
@@ -81,8 +87,10 @@ private:
     std::vector<Clock::time_point> stamps_;
 };
 
-double run_loop(journal::CycleJournal* journal, cycle::ExogQueue& queue) {
-    StampingDevice device(kMark + kWindow + 2);
+constexpr long kCompactEvery = 10000;  // the daemon's default --journal-compact
+
+double run_loop(journal::CycleJournal* journal, cycle::ExogQueue& queue, long total = kMark + kWindow + 2) {
+    StampingDevice device(total);
     trace::TraceWriter no_trace("");
     cycle::Cycle cycle(device, no_trace, queue);
     cycle.set_journal(journal);
@@ -110,8 +118,15 @@ int main(int argc, char** argv) {
     }
     {
         cycle::ExogQueue queue;
-        auto journal = journal::CycleJournal::start(path, identity, queue);
+        auto journal = journal::CycleJournal::start(dir + "/compacted.journal", identity, queue);
+        journal->set_compaction(kCompactEvery);
         journaled = run_loop(journal.get(), queue);
+    }
+    {
+        // Without compaction: its journal is the pattern of the 100k one below.
+        cycle::ExogQueue queue;
+        auto journal = journal::CycleJournal::start(path, identity, queue);
+        run_loop(journal.get(), queue);
     }
     std::printf("journal_baseline_step_us: %.2f us\n", baseline);
     std::printf("journal_step_us: %.2f us\n", journaled);
@@ -122,6 +137,7 @@ int main(int argc, char** argv) {
         const std::string shm = "/dev/shm/indigologd_journal_bench." + std::to_string(getpid());
         cycle::ExogQueue queue;
         auto journal = journal::CycleJournal::start(shm, identity, queue);
+        journal->set_compaction(kCompactEvery);
         const double on_shm = run_loop(journal.get(), queue);
         journal.reset();
         std::filesystem::remove(shm);
@@ -168,25 +184,44 @@ int main(int argc, char** argv) {
     }
     { journal::JournalWriter write(path, lines, seq); }
 
-    cycle::ExogQueue queue;
-    StampingDevice device(1);  // the first live action ends the run
-    trace::TraceWriter no_trace("");
-    cycle::Cycle cycle(device, no_trace, queue);
-    device.stop_with(&cycle);
-    const Clock::time_point started = Clock::now();
-    const std::clock_t cpu_started = std::clock();
-    auto journal = journal::CycleJournal::resume(path, identity, queue);
-    cycle.set_journal(journal.get());
-    cycle.run({});
-    if (device.stamps().empty() || journal->replayed_actions() != kResumeActions) {
-        std::fprintf(stderr, "the resume replayed %ld actions, expected %ld\n", journal->replayed_actions(),
-                     kResumeActions);
-        return 1;
+    // The resume from the whole 100k journal, then from the compacted
+    // journal of a real run of 100k actions.
+    const auto resume = [&](const std::string& journal_path, const char* figure, long expect_replayed) {
+        cycle::ExogQueue queue;
+        StampingDevice device(1);  // the first live action ends the run
+        trace::TraceWriter no_trace("");
+        cycle::Cycle cycle(device, no_trace, queue);
+        device.stop_with(&cycle);
+        const Clock::time_point started = Clock::now();
+        const std::clock_t cpu_started = std::clock();
+        auto journal = journal::CycleJournal::resume(journal_path, identity, queue);
+        cycle.set_journal(journal.get());
+        cycle.run({});
+        if (device.stamps().empty() || (expect_replayed >= 0 && journal->replayed_actions() != expect_replayed)) {
+            std::fprintf(stderr, "the resume replayed %ld actions, expected %ld\n", journal->replayed_actions(),
+                         expect_replayed);
+            return false;
+        }
+        std::printf("%s: %.1f ms\n", figure,
+                    std::chrono::duration<double, std::milli>(device.stamps().front() - started).count());
+        // CPU time too: machines here are shared, and wall time shows it.
+        std::printf("%s: %.1f ms\n", (std::string(figure) + "_cpu").c_str(),
+                    1000.0 * (std::clock() - cpu_started) / CLOCKS_PER_SEC);
+        std::printf("%s_replayed_actions: %ld count\n", figure, journal->replayed_actions());
+        return true;
+    };
+    if (!resume(path, "resume_ms_100k_uncompacted", kResumeActions)) return 1;
+    const std::string run_100k = dir + "/run_100k.journal";
+    {
+        cycle::ExogQueue queue;
+        auto journal = journal::CycleJournal::start(run_100k, identity, queue);
+        journal->set_compaction(kCompactEvery);
+        run_loop(journal.get(), queue, kResumeActions);
+        std::printf("journal_compactions_100k: %ld count\n", journal->compactions());
     }
-    std::printf("resume_ms_100k: %.1f ms\n",
-                std::chrono::duration<double, std::milli>(device.stamps().front() - started).count());
-    // CPU time too: machines here are shared, and wall time shows it.
-    std::printf("resume_cpu_ms_100k: %.1f ms\n", 1000.0 * (std::clock() - cpu_started) / CLOCKS_PER_SEC);
+    std::error_code ignored;
+    std::printf("journal_bytes_100k: %ld bytes\n", static_cast<long>(std::filesystem::file_size(run_100k, ignored)));
+    if (!resume(run_100k, "resume_ms_100k", -1)) return 1;
     std::filesystem::remove_all(dir);
     PL_cleanup(0);
     return 0;
