@@ -216,6 +216,22 @@ std::string roll_policy_term(const std::string& text) {
     return "roll(" + std::to_string(l) + "," + std::to_string(m) + "," + std::to_string(n) + ")";
 }
 
+// The application's files its loading brought in (indigologd:application_sources/1).
+std::vector<std::string> application_sources() {
+    prolog::Frame frame;
+    prolog::Predicate sources("indigologd", "application_sources", 1);
+    term_t args = PL_new_term_refs(1);
+    if (!sources.call(args)) throw prolog::PrologError("indigologd:application_sources/1 failed");
+    std::vector<std::string> files;
+    term_t list = PL_copy_term_ref(args);
+    term_t head = PL_new_term_ref();
+    while (PL_get_list(list, head, list)) {
+        char* chars = nullptr;
+        if (PL_get_chars(head, &chars, CVT_ATOM | REP_UTF8)) files.emplace_back(chars);
+    }
+    return files;
+}
+
 void call_projector(const char* predicate, const std::string& argument_text) {
     prolog::Frame frame;
     prolog::Predicate target("projector", predicate, 1);
@@ -606,7 +622,7 @@ int run(const Options& options, const char* argv0) {
     if (!options.journal_path.empty()) {
         try {
             const nlohmann::ordered_json identity = journal::application_identity(
-                options.files, options.cycle.program, options.cycle.controller);
+                options.files, options.cycle.program, options.cycle.controller, application_sources());
             std::error_code ignored;
             const bool exists = std::filesystem::file_size(options.journal_path, ignored) > 0 && !ignored;
             if (options.resume && !exists)

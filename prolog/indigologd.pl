@@ -3,7 +3,8 @@
             main_program/3,           % +Controller, +Program, -E
             message_text/2,           % +Message, -Text
             history_without/3,        % +History, +Action, -History1
-            load_checks/0
+            load_checks/0,
+            application_sources/1     % -Files
           ]).
 /** <module> The daemon's entry into Prolog
 
@@ -43,6 +44,28 @@ load_checks :-
                    use_module(File, []),
                    assertz(checks_loaded)
                )).
+
+%!  application_sources(-Files:list(atom)) is det.
+%
+%   Files are the source files loaded so far that are the application's:
+%   every loaded file but indigologd's own Prolog (this directory, which
+%   stands in for the legacy systems' files too) and SWI-Prolog's
+%   libraries, sorted. The journal's identity hashes them (docs/journal.md).
+application_sources(Files) :-
+    source_dir(Own),
+    current_prolog_flag(home, Home),
+    findall(File,
+            ( source_file(File),
+              \+ under(File, Own),
+              \+ under(File, Home),
+              exists_file(File)
+            ),
+            Files0),
+    sort(Files0, Files).
+
+under(File, Dir) :-
+    atom_concat(Dir, '/', Prefix),
+    sub_atom(File, 0, _, _, Prefix).
 
 :- dynamic collecting_load_errors/0.
 

@@ -1,5 +1,6 @@
 #include "journal/app_identity.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -25,10 +26,8 @@ std::string hex(std::uint64_t value) {
     return text;
 }
 
-}  // namespace
-
-nlohmann::ordered_json application_identity(const std::vector<std::string>& files, const std::string& program,
-                                            const std::string& controller) {
+// The paths (absolute) and one hash of the paths and contents of `files`.
+std::pair<nlohmann::ordered_json, std::string> fingerprint(const std::vector<std::string>& files) {
     nlohmann::ordered_json paths = nlohmann::ordered_json::array();
     std::uint64_t hash = 14695981039346656037ULL;
     for (const std::string& file : files) {
@@ -42,7 +41,26 @@ nlohmann::ordered_json application_identity(const std::vector<std::string>& file
         fnv1a(hash, content);
         fnv1a(hash, std::string(1, '\0'));
     }
-    return {{"files", paths}, {"files_hash", hex(hash)}, {"program", program}, {"controller", controller}};
+    return {paths, hex(hash)};
+}
+
+}  // namespace
+
+nlohmann::ordered_json application_identity(const std::vector<std::string>& files, const std::string& program,
+                                            const std::string& controller, const std::vector<std::string>& loaded) {
+    auto [paths, hash] = fingerprint(files);
+    nlohmann::ordered_json identity = {
+        {"files", paths}, {"files_hash", hash}, {"program", program}, {"controller", controller}};
+    // The command line's files again (as Prolog names them) are not repeated.
+    std::vector<std::string> others;
+    for (const std::string& file : loaded) {
+        const std::string path = std::filesystem::absolute(file).lexically_normal().string();
+        if (std::find(paths.begin(), paths.end(), path) == paths.end()) others.push_back(path);
+    }
+    auto [loaded_paths, loaded_hash] = fingerprint(others);
+    identity["loaded"] = loaded_paths;
+    identity["loaded_hash"] = loaded_hash;
+    return identity;
 }
 
 std::string identity_mismatch(const nlohmann::ordered_json& header, const nlohmann::ordered_json& identity) {
@@ -51,6 +69,15 @@ std::string identity_mismatch(const nlohmann::ordered_json& header, const nlohma
                ", this run loads " + identity["files"].dump();
     if (header.value("files_hash", std::string()) != identity["files_hash"].get<std::string>())
         return "the application's files have changed since it was written";
+    // Journals written before the loaded files were hashed have no loaded_hash.
+    if (header.contains("loaded_hash") && identity.contains("loaded_hash")) {
+        if (header.value("loaded", nlohmann::ordered_json()) != identity["loaded"])
+            return "it was written when the application loaded " +
+                   header.value("loaded", nlohmann::ordered_json()).dump() + ", this run loads " +
+                   identity["loaded"].dump();
+        if (header.value("loaded_hash", std::string()) != identity["loaded_hash"].get<std::string>())
+            return "a file the application loads has changed since it was written";
+    }
     if (header.value("program", std::string()) != identity["program"].get<std::string>())
         return "it was written for --program `" + header.value("program", std::string()) + "`, this run has `" +
                identity["program"].get<std::string>() + "`";

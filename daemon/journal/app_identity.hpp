@@ -10,10 +10,14 @@
 
 namespace indigologd::journal {
 
-// {"files":[...],"files_hash":"...","program":"...","controller":"..."}.
-// Throws std::runtime_error when a file cannot be read.
+// {"files":[...],"files_hash":"...","program":"...","controller":"...",
+// "loaded":[...],"loaded_hash":"..."}: `files` are those on the command
+// line, `loaded` every other file of the application its loading brought
+// in (a legacy main file's domain, say; indigologd.pl's
+// application_sources/1). Throws std::runtime_error when a file cannot be read.
 nlohmann::ordered_json application_identity(const std::vector<std::string>& files, const std::string& program,
-                                            const std::string& controller);
+                                            const std::string& controller,
+                                            const std::vector<std::string>& loaded = {});
 
 // Empty when `header` (a journal's header record) was written for
 // `identity`; else what differs, for the error message.
