@@ -135,6 +135,14 @@ bool Cycle::iterate(RunStatus& status) {
         status = RunStatus::halted;
         return false;
     }
+    if (journal_ && !replay_end_seen_ && !journal_->replaying()) {
+        // Paused when it crashed (or stopped): paused again, as it was left.
+        replay_end_seen_ = true;
+        if (journal_->paused_at_crash() && !paused_) {
+            log::info("journal") << "the run was paused when it stopped: paused again; resume on the exogenous port";
+            paused_ = true;
+        }
+    }
     hold_while_paused();
     if (stop_requested()) {
         status = RunStatus::halted;
@@ -415,6 +423,7 @@ bool Cycle::act(term_t next_program, term_t next_history) {
         // The resume that ended it is not journaled: a replay does not pause.
         if (journal_ && journal_->replaying()) return true;
         log::info("cycle") << "paused by the program; resume on the exogenous port";
+        journal_control("pause");
         paused_ = true;
         return true;
     }
@@ -798,19 +807,32 @@ void Cycle::request_stop() {
 }
 
 void Cycle::pause() {
+    journal_control("pause");
     paused_ = true;
     queue_.notify();
 }
 
 void Cycle::resume() {
+    journal_control("resume");
     paused_ = false;
     queue_.notify();
 }
 
 void Cycle::step_once() {
+    journal_control("step");
     single_step_ = true;
     paused_ = false;
     queue_.notify();
+}
+
+void Cycle::journal_control(const char* term) {
+    if (!journal_) return;
+    try {
+        journal_->control(term);
+    } catch (const std::exception& error) {
+        // The request is obeyed all the same; only a crash would forget it.
+        log::error("journal") << term << ": " << error.what();
+    }
 }
 
 CycleStatus Cycle::status() const {

@@ -95,6 +95,7 @@ private:
     // --journal: between steps, hands the journal a snapshot when one is due;
     // --resume: starts from the journal's snapshot (docs/journal.md).
     void compact_journal();
+    void journal_control(const char* term);  // a pause or its end, journaled (any thread)
     void restore_from_snapshot();
     // as_given: the --program text when there is one; else proc(main, _).
     void start_main_program(bool as_given);
@@ -149,6 +150,7 @@ private:
     std::deque<std::string> recent_actions_;
     journal::CycleJournal* journal_ = nullptr;
     long step_ = 0;  // transitions made since the run's start: the journal's clock
+    bool replay_end_seen_ = false;
 
     const prolog::Predicate final_{"transfinal", "final", 2};
     const prolog::Predicate trans_{"transfinal", "trans", 4};

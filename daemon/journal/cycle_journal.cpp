@@ -78,6 +78,14 @@ std::unique_ptr<CycleJournal> CycleJournal::resume(const std::string& path, cons
             journal->entries_.clear();
             open_action.clear();
             kept.resize(1);
+        } else if (kind == "control") {
+            // Only the last one matters; kept as a retained record (below).
+            const std::string term = record.value("term", std::string());
+            journal->paused_at_crash_ = term == "pause" || term == "step";
+            if (journal->control_seq_ > 0) retained.erase(journal->control_seq_);
+            journal->control_seq_ = record.value("seq", 0L);
+            retained.emplace(journal->control_seq_, contents.lines[i]);
+            continue;
         } else if (kind == "exog") {
             accepted.emplace(record.value("seq", 0L), event_of(record));
             accepted.rbegin()->second.journal_id = record.value("seq", 0L);
@@ -211,6 +219,14 @@ void CycleJournal::after_action(long step, const std::string& term, const std::s
 
 void CycleJournal::system(long step, const std::string& term) {
     writer_->append("system", {{"step", step}, {"term", term}});
+}
+
+void CycleJournal::control(const std::string& term) {
+    std::lock_guard<std::mutex> lock(control_mutex_);
+    const long seq = writer_->append("control", {{"term", term}}, true);
+    if (control_seq_ > 0) writer_->release(control_seq_);
+    control_seq_ = seq;
+    writer_->sync(seq);
 }
 
 void CycleJournal::end(const std::string& status) { writer_->append_durable("end", {{"status", status}}); }

@@ -20,6 +20,7 @@
 // replaced by its header, the snapshot and the accepted events still to
 // serve. A resume restores the snapshot and replays only what followed.
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -80,6 +81,12 @@ public:
     void before_action(long step, const em::ActionOrder& order);
     void after_action(long step, const std::string& term, const std::string& outcome, bool dropped = false);
     void system(long step, const std::string& term);
+    // A pause or its end (`pause`, `resume`, `step`: paused again after one
+    // step), by the port, the inspector or the program's pause_exec; durable
+    // on return. Any thread. A resumed run starts paused when the last one
+    // was a pause.
+    void control(const std::string& term);
+    bool paused_at_crash() const { return paused_at_crash_; }
     void end(const std::string& status);
 
     // The exogenous port (JournalSink): appends the accepted event; the
@@ -133,6 +140,9 @@ private:
     long compactions_ = 0;
     long failed_compaction_at_ = -1;  // records appended when it last failed
     bool has_snapshot_ = false;
+    bool paused_at_crash_ = false;
+    std::mutex control_mutex_;
+    long control_seq_ = 0;  // the last control record, retained: a compaction keeps it
     RunSnapshot snapshot_;
 };
 

@@ -318,4 +318,35 @@ TEST_F(JournalTest, RefusedSnapshotsMeanNoCompaction) {
     EXPECT_FALSE(j->compaction_due());
 }
 
+TEST_F(JournalTest, TheLastPauseSurvivesCompactionAndResume) {
+    {
+        cycle::ExogQueue queue;
+        auto j = CycleJournal::start(path_, identity(), queue);
+        j->set_compaction(2);
+        j->control("pause");
+        j->control("resume");
+        j->before_action(1, order("incr"));
+        j->after_action(1, "incr", "ok");
+        j->control("pause");
+        ASSERT_TRUE(j->compaction_due());
+        journal::RunSnapshot snapshot;
+        snapshot.step = 1;
+        snapshot.state = "s";
+        j->compact(snapshot);
+    }
+    const journal::JournalContents read = journal::read_journal(path_);
+    long controls = 0;
+    for (const auto& record : read.records) controls += record["kind"] == "control";
+    EXPECT_EQ(controls, 1) << "only the last pause or resume is kept";
+    {
+        cycle::ExogQueue queue;
+        auto j = CycleJournal::resume(path_, identity(), queue);
+        EXPECT_TRUE(j->paused_at_crash());
+        j->control("resume");
+    }
+    cycle::ExogQueue queue;
+    auto j = CycleJournal::resume(path_, identity(), queue);
+    EXPECT_FALSE(j->paused_at_crash());
+}
+
 }  // namespace
