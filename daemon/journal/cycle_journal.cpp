@@ -123,6 +123,7 @@ std::unique_ptr<CycleJournal> CycleJournal::resume(const std::string& path, cons
     // An action left without outcome before another step was journaled
     // cannot happen (the next intent is written after the outcome); only the
     // last one may be uncertain.
+    if (journal->has_snapshot_ && kept.size() >= 2) journal->compacted_bytes_ = static_cast<long>(kept[0].size() + kept[1].size() + 2);
     journal->writer_ = std::make_unique<JournalWriter>(path, kept, contents.last_seq + 1, retained);
     journal->replay_finished_ = false;
     log::info("journal") << "resuming from " << path << ": "
@@ -240,7 +241,12 @@ bool CycleJournal::compaction_due() const {
     const long records = writer_->appended_since_compaction() + carried_records_;
     // After a failure, wait for as many records again before trying.
     if (failed_compaction_at_ >= 0 && records < failed_compaction_at_ + compact_every_) return false;
-    return records >= compact_every_;
+    if (records < compact_every_) return false;
+    // And not before the file has doubled since the last compaction: a
+    // large state (a database of many facts) is not written again every N
+    // records, so what compaction costs stays proportional to what is
+    // journaled, and the file stays within about twice the snapshot.
+    return writer_->size_bytes() >= 2 * compacted_bytes_;
 }
 
 void CycleJournal::compact(const RunSnapshot& snapshot) {
@@ -255,6 +261,7 @@ void CycleJournal::compact(const RunSnapshot& snapshot) {
     }
     failed_compaction_at_ = -1;
     carried_records_ = 0;
+    compacted_bytes_ = writer_->size_bytes();
     unsynced_internal_ = 0;  // the snapshot is durable, and everything it stands for
     ++compactions_;
     log::debug("journal") << "compacted at step " << snapshot.step << ": " << records << " records, " << before

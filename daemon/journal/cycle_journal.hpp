@@ -138,6 +138,7 @@ private:
     long carried_records_ = 0;  // kept after the snapshot by the resume's rewrite
     bool snapshots_refused_ = false;
     long compactions_ = 0;
+    long compacted_bytes_ = 0;  // the file's size right after the last compaction
     long failed_compaction_at_ = -1;  // records appended when it last failed
     bool has_snapshot_ = false;
     bool paused_at_crash_ = false;

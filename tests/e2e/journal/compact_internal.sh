@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 15, compaction: a run of 4000 internal actions with a snapshot
+# Issue 15, compaction: a run of 4000 internal actions (tick) with a snapshot
 # every 300 journal records. While it runs, the journal never holds more
 # than a few hundred records (a journal that kept the run would have 8000);
 # SIGKILLed at random moments and resumed, each resume starts from the last
@@ -8,9 +8,9 @@
 source "$(dirname "$0")/lib/journal.sh"
 
 j="$E2E_TMP/compact.journal"
-prog='[while(count < 4000, step(count)), debug_exec]'
+prog='[while(count < 4000, tick), debug_exec]'
 run_internal() {  # TRACE
-  "$INDIGOLOGD" "$DOMAIN" --program "$prog" --route 'step(_)=internal' --journal "$j" --resume \
+  "$INDIGOLOGD" "$DOMAIN" --program "$prog" --route 'tick=internal' --journal "$j" --resume \
       --journal-compact 300 --trace "$1" 2>>"$E2E_TMP/compact.log" </dev/null &
   DAEMON_PID=$!
 }

@@ -349,4 +349,30 @@ TEST_F(JournalTest, TheLastPauseSurvivesCompactionAndResume) {
     EXPECT_FALSE(j->paused_at_crash());
 }
 
+TEST_F(JournalTest, ALargeSnapshotIsNotWrittenAgainBeforeTheFileDoubles) {
+    cycle::ExogQueue queue;
+    auto j = CycleJournal::start(path_, identity(), queue);
+    j->set_compaction(2);
+    j->before_action(1, order("incr"));
+    j->after_action(1, "incr", "ok");
+    ASSERT_TRUE(j->compaction_due());
+    journal::RunSnapshot snapshot;
+    snapshot.step = 1;
+    snapshot.state = std::string(50000, 'x');
+    j->compact(snapshot);
+    long step = 1;
+    for (; step < 20; ++step) {
+        j->before_action(step + 1, order("incr"));
+        j->after_action(step + 1, "incr", "ok");
+    }
+    EXPECT_FALSE(j->compaction_due()) << "40 records on a 50 kB snapshot: not yet";
+    while (!j->compaction_due() && step < 5000) {
+        ++step;
+        j->before_action(step, order("incr"));
+        j->after_action(step, "incr", "ok");
+    }
+    EXPECT_TRUE(j->compaction_due());
+    EXPECT_GT(step, 300) << "due only once the records weigh as much as the snapshot";
+}
+
 }  // namespace

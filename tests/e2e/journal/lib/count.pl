@@ -20,6 +20,12 @@ exog_action(note(_)).
 prim_action(A) :- exog_action(A).
 causes_val(note(_), notes, V, V is notes + 1).
 
+% The same step, always the same action (compact_internal.sh: the rolled
+% database stays small, as it does for most programs).
+prim_action(tick).
+poss(tick, true).
+causes_val(tick, count, V, V is count + 1).
+
 % rndet's two branches (the replay must choose as the run did).
 prim_action(left(_)).
 poss(left(_), true).
