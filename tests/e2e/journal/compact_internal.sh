@@ -17,11 +17,13 @@ run_internal() {  # TRACE
 most=0
 for i in 1 2 3; do
   run_internal "$E2E_TMP/k$i.trace"
-  # Once it is past its (re)start's replay and has compacted on its own: then at random.
+  # Once this start is live (past loading and its replay) and has gone past
+  # a few compactions of its own: then at random.
   for _ in $(seq 400); do
-    n=$(grep -c 'compacted at step\|"kind":"snapshot"' "$j" 2>/dev/null || true)
-    [ "$(grep -o '"step":[0-9]*' "$j" 2>/dev/null | tail -1 | cut -d: -f2)" -gt $((i * 900)) ] 2>/dev/null && break
-    sleep 0.02
+    live=$(grep -c 'yet: a new run\|replay done' "$E2E_TMP/compact.log" 2>/dev/null || true)
+    step=$( (grep -o '"step":[0-9]*' "$j" 2>/dev/null || true) | tail -1 | cut -d: -f2)
+    [ "${live:-0}" -ge "$i" ] && [ "${step:-0}" -gt $((i * 900)) ] && break
+    sleep 0.01
   done
   for _ in $(seq $((RANDOM % 10))); do
     lines=$(grep -c '' "$j" 2>/dev/null || echo 0)
