@@ -8,6 +8,7 @@
 #include "em/internal_device.hpp"
 #include "journal/app_identity.hpp"
 #include "journal/journal_reader.hpp"
+#include "wire/json_text.hpp"
 #include "log/log.hpp"
 #include "trace/trace_writer.hpp"
 
@@ -201,8 +202,15 @@ void CycleJournal::absorbed(long step, const std::vector<em::ExogEvent>& entered
 }
 
 void CycleJournal::before_action(long step, const em::ActionOrder& order) {
-    const long seq = writer_->append("action", {{"step", step}, {"term", order.action}, {"device", order.device},
-                                                {"sensing", order.sensing}});
+    // By hand (the record of every step); text beyond ASCII goes through nlohmann-json.
+    fields_.assign(",\"step\":").append(std::to_string(step)).append(",\"term\":");
+    bool plain = wire::append_json_string(fields_, order.action);
+    fields_.append(",\"device\":");
+    plain = plain && wire::append_json_string(fields_, order.device);
+    fields_.append(",\"sensing\":").append(order.sensing ? "true" : "false");
+    const long seq = plain ? writer_->append_fields_text("action", fields_)
+                           : writer_->append("action", {{"step", step}, {"term", order.action}, {"device", order.device},
+                                                        {"sensing", order.sensing}});
     // An action of the internal device leaves nothing outside the daemon:
     // lost in a crash, it is simply done again, so it waits for the next
     // sync (a device's action, an `ok`, the end, or every kInternalBatch
@@ -213,6 +221,14 @@ void CycleJournal::before_action(long step, const em::ActionOrder& order) {
 }
 
 void CycleJournal::after_action(long step, const std::string& term, const std::string& outcome, bool dropped) {
+    fields_.assign(",\"step\":").append(std::to_string(step)).append(",\"term\":");
+    bool plain = wire::append_json_string(fields_, term);
+    fields_.append(",\"outcome\":");
+    plain = plain && wire::append_json_string(fields_, outcome);
+    if (plain && !dropped) {
+        writer_->append_fields_text("outcome", fields_);
+        return;
+    }
     nlohmann::ordered_json fields = {{"step", step}, {"term", term}, {"outcome", outcome}};
     if (dropped) fields["dropped"] = true;
     writer_->append("outcome", fields);

@@ -141,6 +141,7 @@ private:
     long compacted_bytes_ = 0;  // the file's size right after the last compaction
     long failed_compaction_at_ = -1;  // records appended when it last failed
     bool has_snapshot_ = false;
+    std::string fields_;  // the cycle thread's record being formatted
     bool paused_at_crash_ = false;
     std::mutex control_mutex_;
     long control_seq_ = 0;  // the last control record, retained: a compaction keeps it

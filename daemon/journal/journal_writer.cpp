@@ -109,6 +109,21 @@ long JournalWriter::append(const std::string& kind, const nlohmann::ordered_json
     return seq;
 }
 
+long JournalWriter::append_fields_text(const std::string& kind, const std::string& fields_text) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!failure_.empty()) throw std::runtime_error(failure_);
+    const long seq = next_seq_++;
+    buffer_ += "{\"seq\":";
+    buffer_ += std::to_string(seq);
+    buffer_ += ",\"kind\":\"";
+    buffer_ += kind;  // one of ours: no escaping needed
+    buffer_ += '"';
+    buffer_ += fields_text;
+    buffer_ += "}\n";
+    appended_ = seq;
+    return seq;
+}
+
 void JournalWriter::release(long seq) {
     std::lock_guard<std::mutex> lock(mutex_);
     retained_.erase(seq);

@@ -1,7 +1,8 @@
 // journal_step_us: median microseconds per cycle step with --journal on,
 // the loop of step_bench (10 fluents, internal device) once the history
 // holds 10 000 actions, against the same loop without the journal in the
-// same process (journal_baseline_step_us, journal_step_ratio). The journal
+// same process (journal_baseline_step_us, journal_step_ratio); the best
+// median of 3 interleaved rounds of each. The journal
 // is written on the build directory's disk: fdatasync is real work there.
 //
 // The journaled loops compact the journal as the daemon does by default
@@ -51,7 +52,7 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-constexpr long kWindow = 200;
+constexpr long kWindow = 1000;
 // JOURNAL_BENCH_MARK, JOURNAL_BENCH_RESUME: smaller runs when looking into it.
 long setting(const char* name, long otherwise) {
     const char* value = std::getenv(name);
@@ -111,16 +112,33 @@ int main(int argc, char** argv) {
     prolog::Runtime::load_user_files({domain});
     const nlohmann::ordered_json identity = journal::application_identity({domain}, "", "");
 
-    double baseline = 0, journaled = 0;
-    {
-        cycle::ExogQueue queue;
-        baseline = run_loop(nullptr, queue);
-    }
-    {
-        cycle::ExogQueue queue;
-        auto journal = journal::CycleJournal::start(dir + "/compacted.journal", identity, queue);
-        journal->set_compaction(kCompactEvery);
-        journaled = run_loop(journal.get(), queue);
+    // Interleaved rounds, the best median of each kind: the machines here
+    // are shared, and one round of either can land on a busy moment.
+    constexpr int kRounds = 3;
+    double baseline = 1e9, journaled = 1e9, on_shm = 1e9;
+    const std::string shm = "/dev/shm/indigologd_journal_bench." + std::to_string(getpid());
+    const bool have_shm = std::filesystem::is_directory("/dev/shm");
+    for (int round = 0; round < kRounds; ++round) {
+        {
+            cycle::ExogQueue queue;
+            baseline = std::min(baseline, run_loop(nullptr, queue));
+        }
+        {
+            cycle::ExogQueue queue;
+            auto journal = journal::CycleJournal::start(dir + "/compacted.journal", identity, queue);
+            journal->set_compaction(kCompactEvery);
+            journaled = std::min(journaled, run_loop(journal.get(), queue));
+        }
+        // The same on tmpfs, where fdatasync costs nothing: the journal's own
+        // work per step, apart from the disk's.
+        if (have_shm) {
+            cycle::ExogQueue queue;
+            auto journal = journal::CycleJournal::start(shm, identity, queue);
+            journal->set_compaction(kCompactEvery);
+            on_shm = std::min(on_shm, run_loop(journal.get(), queue));
+            journal.reset();
+            std::filesystem::remove(shm);
+        }
     }
     {
         // Without compaction: its journal is the pattern of the 100k one below.
@@ -131,16 +149,7 @@ int main(int argc, char** argv) {
     std::printf("journal_baseline_step_us: %.2f us\n", baseline);
     std::printf("journal_step_us: %.2f us\n", journaled);
     std::printf("journal_step_ratio: %.2f ratio\n", journaled / baseline);
-    // The same on tmpfs, where fdatasync costs nothing: the journal's own
-    // work per step, apart from the disk's.
-    if (std::filesystem::is_directory("/dev/shm")) {
-        const std::string shm = "/dev/shm/indigologd_journal_bench." + std::to_string(getpid());
-        cycle::ExogQueue queue;
-        auto journal = journal::CycleJournal::start(shm, identity, queue);
-        journal->set_compaction(kCompactEvery);
-        const double on_shm = run_loop(journal.get(), queue);
-        journal.reset();
-        std::filesystem::remove(shm);
+    if (have_shm) {
         std::printf("journal_step_us_tmpfs: %.2f us\n", on_shm);
         std::printf("journal_step_ratio_tmpfs: %.2f ratio\n", on_shm / baseline);
     }

@@ -375,4 +375,26 @@ TEST_F(JournalTest, ALargeSnapshotIsNotWrittenAgainBeforeTheFileDoubles) {
     EXPECT_GT(step, 300) << "due only once the records weigh as much as the snapshot";
 }
 
+TEST_F(JournalTest, HandWrittenStepRecordsAreTheSameJsonAsTheGeneralOnes) {
+    cycle::ExogQueue queue;
+    {
+        auto j = CycleJournal::start(path_, identity(), queue);
+        em::ActionOrder o = order("say(\"hi\\there\", 'A b')");
+        o.sensing = true;
+        j->before_action(7, o);
+        j->after_action(7, o.action, "yes\n");
+        j->before_action(8, order("caf\u00e9"));  // beyond ASCII: through nlohmann-json
+        j->after_action(8, "caf\u00e9", "ok");
+        j->end("final");
+    }
+    const journal::JournalContents read = journal::read_journal(path_);
+    ASSERT_EQ(read.records.size(), 5u);
+    EXPECT_EQ(read.lines[0], JournalWriter::line_of(2, "action", {{"step", 7}, {"term", "say(\"hi\\there\", 'A b')"},
+                                                                  {"device", "dev"}, {"sensing", true}}));
+    EXPECT_EQ(read.lines[1], JournalWriter::line_of(3, "outcome", {{"step", 7}, {"term", "say(\"hi\\there\", 'A b')"},
+                                                                   {"outcome", "yes\n"}}));
+    EXPECT_EQ(read.records[2]["term"], "caf\u00e9");
+    EXPECT_EQ(read.records[3]["outcome"], "ok");
+}
+
 }  // namespace
