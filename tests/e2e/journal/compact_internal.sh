@@ -36,11 +36,7 @@ for i in 1 2 3; do
   [ "$lines" -gt "$most" ] && most=$lines
 done
 run_internal "$E2E_TMP/last.trace"
-for _ in $(seq 1200); do kill -0 "$DAEMON_PID" 2>/dev/null || break; sleep 0.05; done
-kill -0 "$DAEMON_PID" 2>/dev/null && { kill -9 "$DAEMON_PID"; fail "the resumed run did not end"; }
-status=0
-wait "$DAEMON_PID" || status=$?
-expect_eq "exit status" 0 "$status"
+wait_end
 grep -q '"fluents":{[^}]*"count":"4000"' "$E2E_TMP/last.trace" ||
   fail "count is not 4000: $(grep '"kind":"debug"' "$E2E_TMP/last.trace" | head -c 300) (log: $(grep journal "$E2E_TMP/compact.log" | tail -8))"
 restored=$(grep -c 'restored the snapshot of step' "$E2E_TMP/compact.log" || true)

@@ -8,19 +8,10 @@ source "$(dirname "$0")/lib/journal.sh"
 command -v nc >/dev/null || fail "nc (netcat-openbsd) is not installed"
 
 tag=notes
-port_of() {  # the port the current start listens on (its log's last line saying so)
-  for _ in $(seq 200); do
-    local port
-    port=$(grep -o 'exogenous port listening on 127.0.0.1:[0-9]*' "$E2E_TMP/$tag.log" 2>/dev/null | sed -n "${STARTS}p" | sed 's/.*://')
-    [ -n "$port" ] && { echo "$port"; return; }
-    sleep 0.05
-  done
-  fail "no exogenous port in the log: $(tail -5 "$E2E_TMP/$tag.log")"
-}
 sent=0
 for i in $(seq 6); do
   start_run "$tag" 0.05 --exog-port 0
-  port=$(port_of)
+  port=$(port_of "$tag")
   sleep "$(awk -v r=$RANDOM 'BEGIN { printf "%.3f", (r % 400) / 1000 }')"
   reply=$(printf 'note(%d)\n' "$i" | timeout 20 nc -N 127.0.0.1 "$port" | head -1)
   expect_eq "reply to note($i)" "ok note($i)" "$reply"

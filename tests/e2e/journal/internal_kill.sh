@@ -25,11 +25,7 @@ for i in 1 2 3; do
   wait "$DAEMON_PID" 2>/dev/null || true
 done
 run_internal "$E2E_TMP/last.trace"
-for _ in $(seq 1200); do kill -0 "$DAEMON_PID" 2>/dev/null || break; sleep 0.05; done
-kill -0 "$DAEMON_PID" 2>/dev/null && { kill -9 "$DAEMON_PID"; fail "the resumed run did not end"; }
-status=0
-wait "$DAEMON_PID" || status=$?
-expect_eq "exit status" 0 "$status"
+wait_end
 grep -q '"fluents":{[^}]*"count":"5000"' "$E2E_TMP/last.trace" || fail "count is not 5000: $(grep '"kind":"debug"' "$E2E_TMP/last.trace" | head -c 300) (log: $(grep journal "$E2E_TMP/internal.log" | tail -8))"
 grep -c 'resuming from' "$E2E_TMP/internal.log" | grep -q '[1-9]' || fail "no run was resumed: $(tail -5 "$E2E_TMP/internal.log")"
 pass "internal actions: SIGKILL x3, --resume, count = 5000"

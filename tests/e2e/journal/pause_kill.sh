@@ -7,19 +7,10 @@ source "$(dirname "$0")/lib/journal.sh"
 command -v nc >/dev/null || fail "nc (netcat-openbsd) is not installed"
 
 tag=paused
-port_of() {  # the port the current start listens on
-  for _ in $(seq 200); do
-    local port
-    port=$(grep -o 'exogenous port listening on 127.0.0.1:[0-9]*' "$E2E_TMP/$tag.log" 2>/dev/null | sed -n "${STARTS}p" | sed 's/.*://')
-    [ -n "$port" ] && { echo "$port"; return; }
-    sleep 0.05
-  done
-  fail "no exogenous port in the log: $(tail -5 "$E2E_TMP/$tag.log")"
-}
 device_lines() { grep -c '' "$E2E_TMP/$tag.device" 2>/dev/null || echo 0; }
 
 start_run "$tag" 0.05 --exog-port 0
-port=$(port_of)
+port=$(port_of "$tag")
 for _ in $(seq 400); do [ "$(device_lines)" -ge 5 ] && break; sleep 0.02; done
 reply=$(printf 'pause\n' | timeout 20 nc -N 127.0.0.1 "$port" | head -1)
 case "$reply" in ok*) ;; *) fail "reply to pause: $reply" ;; esac
@@ -29,7 +20,7 @@ before=$(device_lines)
 [ "$before" -lt 40 ] || fail "the run did not pause: $before actions"
 
 start_run "$tag" 0 --exog-port 0
-port=$(port_of)
+port=$(port_of "$tag")
 for _ in $(seq 200); do grep -q 'paused again' "$E2E_TMP/$tag.log" && break; sleep 0.05; done
 grep -q 'paused again' "$E2E_TMP/$tag.log" || fail "the resumed run did not say it is paused: $(grep -i 'journal\|pause' "$E2E_TMP/$tag.log" | tail -5)"
 sleep 1

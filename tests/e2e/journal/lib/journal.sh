@@ -45,3 +45,24 @@ finish_run() {
   EXIT=0
   wait "$DAEMON_PID" || EXIT=$?
 }
+
+# port_of TAG: the exogenous port the current start listens on (the
+# STARTS-th line of TAG.log saying so).
+port_of() {
+  local tag=$1 port
+  for _ in $(seq 200); do
+    port=$(grep -o 'exogenous port listening on 127.0.0.1:[0-9]*' "$E2E_TMP/$tag.log" 2>/dev/null | sed -n "${STARTS}p" | sed 's/.*://')
+    [ -n "$port" ] && { echo "$port"; return; }
+    sleep 0.05
+  done
+  fail "no exogenous port in the log: $(tail -5 "$E2E_TMP/$tag.log")"
+}
+
+# wait_end: waits (bounded) for DAEMON_PID to end by itself; fails unless it exits 0.
+wait_end() {
+  for _ in $(seq 1200); do kill -0 "$DAEMON_PID" 2>/dev/null || break; sleep 0.05; done
+  kill -0 "$DAEMON_PID" 2>/dev/null && { kill -9 "$DAEMON_PID"; fail "the resumed run did not end"; }
+  local status=0
+  wait "$DAEMON_PID" || status=$?
+  expect_eq "exit status" 0 "$status"
+}
