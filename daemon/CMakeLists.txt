@@ -18,6 +18,21 @@ target_include_directories(indigolog_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(indigolog_core PUBLIC
     INDIGOLOGD_PROLOG_DIR="${INDIGOLOGD_PROLOG_DIR}"
     INDIGOLOGD_VERSION="${PROJECT_VERSION}")
+# indigologd's own Prolog compiled into a saved state (build tree only,
+# never written beside the sources): the daemon maps it at start instead of
+# compiling the sources, while it is newer than all of them
+# (prolog::Runtime, docs/performance.md "Start-up").
+file(GLOB_RECURSE INDIGOLOGD_PROLOG_SOURCES CONFIGURE_DEPENDS ${INDIGOLOGD_PROLOG_DIR}/*.pl)
+set(INDIGOLOGD_STATE_FILE "${CMAKE_BINARY_DIR}/indigologd.state")
+add_custom_command(OUTPUT ${INDIGOLOGD_STATE_FILE}
+    COMMAND swipl -q --no-packs
+            -g "indigologd_save_state:save_indigologd_state('${INDIGOLOGD_PROLOG_DIR}/indigologd.pl', '${INDIGOLOGD_STATE_FILE}')"
+            -t halt ${CMAKE_CURRENT_SOURCE_DIR}/prolog/save_state.pl
+    DEPENDS ${INDIGOLOGD_PROLOG_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/prolog/save_state.pl
+    COMMENT "Saving indigologd's Prolog state" VERBATIM)
+add_custom_target(indigologd_state ALL DEPENDS ${INDIGOLOGD_STATE_FILE})
+target_compile_definitions(indigolog_core PUBLIC INDIGOLOGD_STATE_FILE="${INDIGOLOGD_STATE_FILE}")
+add_dependencies(indigolog_core indigologd_state)
 target_link_libraries(indigolog_core PUBLIC indigolog_em indigolog_exog indigolog_broker indigolog_inspector swipl::libswipl
                       nlohmann_json::nlohmann_json Threads::Threads)
 

@@ -558,6 +558,8 @@ int run(const Options& options, const char* argv0) {
     try {
         prolog::Runtime::initialize(argv0);
         log::debug("indigologd") << "Prolog sources in " << prolog::Runtime::prolog_dir();
+        if (const std::string state = prolog::Runtime::state_file(); !state.empty())
+            log::debug("indigologd") << "started from the saved state " << state;
         PL_register_foreign_in_module("indigologd", "daemon_halt", 1, reinterpret_cast<pl_function_t>(pl_daemon_halt), 0);
         if (!options.projector.empty()) call_projector("set_projector", options.projector);
         prolog::Runtime::load_user_files(options.files);

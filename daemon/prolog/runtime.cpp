@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <system_error>
+#include <vector>
 
 #include "prolog/frame.hpp"
 #include "prolog/predicate.hpp"
@@ -45,15 +46,58 @@ std::string Runtime::prolog_dir() {
     return INDIGOLOGD_PROLOG_DIR;
 }
 
+bool Runtime::state_is_current(const std::string& state, const std::string& dir) {
+    namespace fs = std::filesystem;
+    std::error_code error;
+    if (!fs::is_regular_file(state, error) || fs::file_size(state, error) == 0 || error) return false;
+    const fs::file_time_type saved = fs::last_write_time(state, error);
+    if (error) return false;
+    // A source edited (or checked out) after the state was saved: the
+    // sources win, as if there were no state. Rebuilding saves a new one.
+    fs::recursive_directory_iterator it(dir, fs::directory_options::skip_permission_denied, error), end;
+    if (error) return false;
+    for (; it != end; it.increment(error)) {
+        if (error) return false;
+        if (it->path().extension() != ".pl" || !it->is_regular_file(error)) continue;
+        if (it->last_write_time(error) > saved || error) return false;
+    }
+    return true;
+}
+
+std::string Runtime::state_file() {
+#ifdef INDIGOLOGD_STATE_FILE
+    if (const char* off = std::getenv("INDIGOLOGD_NO_STATE"); off && *off) return {};
+    // The state holds the build's source tree (its paths, its code): only
+    // a daemon that reads that tree may use it.
+    if (prolog_dir() != INDIGOLOGD_PROLOG_DIR) return {};
+    static const std::string current =
+        state_is_current(INDIGOLOGD_STATE_FILE, INDIGOLOGD_PROLOG_DIR) ? INDIGOLOGD_STATE_FILE : "";
+    return current;
+#else
+    return {};
+#endif
+}
+
 void Runtime::initialize(const std::string& argv0) {
     if (g_initialized) return;
     std::string program = argv0.empty() ? "indigologd" : argv0;
     // -q: no banner; --no-packs: a daemon does not pick up the user's packs.
-    const char* args[] = {program.c_str(), "-q", "--no-packs", nullptr};
-    if (!PL_initialise(3, const_cast<char**>(args)))
+    // -x: the saved state of prolog/indigologd.pl (compiled at build time)
+    // instead of SWI's boot file and then compiling the sources.
+    const std::string state = state_file();
+    std::vector<const char*> args{program.c_str()};
+    if (!state.empty()) {
+        args.push_back("-x");
+        args.push_back(state.c_str());
+    }
+    args.push_back("-q");
+    args.push_back("--no-packs");
+    const int argc = static_cast<int>(args.size());
+    args.push_back(nullptr);
+    if (!PL_initialise(argc, const_cast<char**>(args.data())))
         throw PrologError("cannot initialise the embedded SWI-Prolog");
     g_initialized = true;
-    consult_system_file(prolog_dir() + "/indigologd.pl");
+    if (state.empty()) consult_system_file(prolog_dir() + "/indigologd.pl");
 }
 
 bool Runtime::initialized() { return g_initialized; }

@@ -19,6 +19,14 @@ public:
     // bin/ folder; else the source tree the daemon was built from.
     static std::string prolog_dir();
 
+    // The saved state initialize() starts from (built with the daemon from
+    // prolog_dir(): its compiled code), or "" when the sources are loaded:
+    // no state, a source newer than it, another prolog_dir(), or
+    // INDIGOLOGD_NO_STATE set.
+    static std::string state_file();
+    // Whether `state` exists and no .pl file under `dir` is newer.
+    static bool state_is_current(const std::string& state, const std::string& dir);
+
     // Consults the user's files into module `user`. Every error Prolog reports
     // while loading (syntax errors, failed directives, ...) is collected; when
     // there is any, throws PrologError whose text lists them (file:line: message).

@@ -6,7 +6,12 @@
 #include <SWI-Prolog.h>
 
 #include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <thread>
+
+#include <unistd.h>
 
 #include "../support/prolog_environment.hpp"
 #include "prolog/frame.hpp"
@@ -244,4 +249,47 @@ TEST(Terms, TextsOnAnotherThreadDoNotPileUp) {
     });
     port.join();
     EXPECT_EQ(last, "ok on(3)");
+}
+
+// The saved state (daemon/prolog/save_state.pl, built with the daemon):
+// the build tree starts from it, and only while no source is newer.
+TEST(RuntimeState, TheBuildTreeStartsFromItsSavedState) {
+    if (std::getenv("INDIGOLOGD_NO_STATE")) GTEST_SKIP() << "INDIGOLOGD_NO_STATE is set";
+    const std::string state = prolog::Runtime::state_file();
+    ASSERT_FALSE(state.empty()) << "no current saved state: is a prolog/ file newer than the build's?";
+    prolog::Frame frame;
+    term_t args = PL_new_term_refs(2);
+    PL_put_atom_chars(args, "resource_database");
+    static const prolog::Predicate flag("system", "current_prolog_flag", 2);
+    ASSERT_TRUE(flag.call(args));
+    EXPECT_EQ(prolog::text_of(args + 1, false), state);
+    // Everything indigologd.pl loads is there, without loading it again.
+    EXPECT_TRUE(call_text("current_predicate(indigologd:load_application/2)"));
+    EXPECT_TRUE(call_text("current_predicate(transfinal:trans/4)"));
+    EXPECT_TRUE(call_text("current_prolog_flag(autoload, true)"));
+}
+
+TEST(RuntimeState, ASourceNewerThanTheStateMeansTheSources) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("indigologd_state_test_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir / "sub");
+    const fs::path state = dir / "state";
+    const fs::path source = dir / "sub" / "a.pl";
+    std::ofstream(source) << "a.\n";
+    EXPECT_FALSE(prolog::Runtime::state_is_current(state.string(), dir.string()));  // none yet
+    std::ofstream(state) << "";
+    EXPECT_FALSE(prolog::Runtime::state_is_current(state.string(), dir.string()));  // empty
+    std::ofstream(state) << "saved";
+    const auto now = fs::file_time_type::clock::now();
+    fs::last_write_time(source, now - std::chrono::hours(1));
+    fs::last_write_time(state, now);
+    EXPECT_TRUE(prolog::Runtime::state_is_current(state.string(), dir.string()));
+    fs::last_write_time(source, now + std::chrono::seconds(5));  // edited after the build
+    EXPECT_FALSE(prolog::Runtime::state_is_current(state.string(), dir.string()));
+    std::ofstream(dir / "notes.txt") << "x";  // only .pl files count
+    fs::last_write_time(source, now - std::chrono::hours(1));
+    fs::last_write_time(dir / "notes.txt", now + std::chrono::hours(1));
+    EXPECT_TRUE(prolog::Runtime::state_is_current(state.string(), dir.string()));
+    fs::remove_all(dir);
 }
