@@ -88,6 +88,18 @@ replace_one([X|Xs], Y, Z, [Z|Xs]) :-
 replace_one([X|Xs], Y, Z, [X|Ys]) :-
     replace_one(Xs, Y, Z, Ys).
 
+% A ground condition (the system interrupts' haveExecuted(halt), ...) is
+% tested first: most steps of prioritized_interrupts/1 find it false, and
+% then the while and the if need not be entered at all. When it holds, the
+% step is the one the while would make (condition, body, the while again).
+trans_c(interrupt(C, E), H, Rest, H1) :-
+    ground(C),
+    !,
+    holds(C, H),
+    !,
+    test(interrupts_running, H),
+    trans(E, H, E1, H1),
+    seq_rest(E1, [while(interrupts_running, if(C, E, ?(false)))], Rest).
 trans_c(interrupt(C, E), H, E1, H1) :-
     trans(while(interrupts_running, if(C, E, ?(false))), H, E1, H1).
 final_c(interrupt(C, E), H) :-
