@@ -14,11 +14,19 @@ load an application and pick the program to run. The cycle itself is C++.
 */
 
 :- use_module(library(lists)).
+% Imported, not autoloaded: the first autoload of a run reads SWI's
+% library index (~9 ms of a start).
+:- use_module(library(error), [must_be/2]).
+:- use_module(library(apply), [maplist/2]).
 :- use_module(transfinal/transfinal, []).
 :- use_module(eval/projector, []).
 :- use_module(em/execution_info, []).
 :- use_module(legacy/legacy, []).
 :- use_module(daemon/halt, []).
+% The exogenous port's line check (its thread loads it too, for a test
+% engine of its own): in the saved state, the first line does not pay
+% for compiling it.
+:- use_module(em/exog_port, []).
 :- dynamic checks_loaded/0, source_dir/1.
 % check/check (--check, controllers, why a run failed, --sensing) is loaded
 % by load_checks/0 when first needed: most runs start without it.

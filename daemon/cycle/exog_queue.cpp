@@ -16,17 +16,22 @@ void ExogQueue::push(em::ExogEvent event) {
 
 bool ExogQueue::offer(em::ExogEvent event) {
     event.queued = std::chrono::steady_clock::now();
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (closed_) return false;
-    if (event.kind == em::ExogEvent::Kind::request) {
-        const bool pending = std::any_of(events_.begin(), events_.end(), [&](const em::ExogEvent& e) {
-            return e.kind == em::ExogEvent::Kind::request && e.text == event.text;
-        });
-        if (pending) return true;  // it will be obeyed once: nothing to interrupt again
-        ++requests_;
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (closed_) return false;
+        if (event.kind == em::ExogEvent::Kind::request) {
+            const bool pending = std::any_of(events_.begin(), events_.end(), [&](const em::ExogEvent& e) {
+                return e.kind == em::ExogEvent::Kind::request && e.text == event.text;
+            });
+            if (pending) return true;  // it will be obeyed once: nothing to interrupt again
+            ++requests_;
+        }
+        events_.push_back(std::move(event));
+        if (running_step_) running_step_->raise();
     }
-    events_.push_back(std::move(event));
-    if (running_step_) running_step_->raise();
+    // After the unlock: a waiting cycle woken while the lock is still held
+    // would wake only to sleep again on the mutex (two more context
+    // switches on the idle reaction's path). Waiters re-check under the lock.
     changed_.notify_all();
     return true;
 }
