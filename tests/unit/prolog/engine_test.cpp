@@ -255,8 +255,12 @@ TEST(Terms, TextsOnAnotherThreadDoNotPileUp) {
 // the build tree starts from it, and only while no source is newer.
 TEST(RuntimeState, TheBuildTreeStartsFromItsSavedState) {
     if (std::getenv("INDIGOLOGD_NO_STATE")) GTEST_SKIP() << "INDIGOLOGD_NO_STATE is set";
+    if (prolog::Runtime::prolog_dir() != INDIGOLOGD_PROLOG_DIR) GTEST_SKIP() << "another INDIGOLOGD_HOME";
+    ASSERT_TRUE(std::filesystem::exists(INDIGOLOGD_STATE_FILE)) << "the build saved no state";
+    if (!prolog::Runtime::state_is_current(INDIGOLOGD_STATE_FILE, INDIGOLOGD_PROLOG_DIR))
+        GTEST_SKIP() << "a prolog/ file is newer than the build's state (rebuild)";
     const std::string state = prolog::Runtime::state_file();
-    ASSERT_FALSE(state.empty()) << "no current saved state: is a prolog/ file newer than the build's?";
+    ASSERT_EQ(state, INDIGOLOGD_STATE_FILE);
     prolog::Frame frame;
     term_t args = PL_new_term_refs(2);
     PL_put_atom_chars(args, "resource_database");
