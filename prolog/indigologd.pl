@@ -56,14 +56,16 @@ load_checks :-
 %!  application_sources(-Files:list(atom)) is det.
 %
 %   Files are the source files loaded so far that are the application's:
-%   every loaded file but indigologd's own Prolog (this directory, which
-%   stands in for the legacy systems' files too) and SWI-Prolog's
-%   libraries, sorted. The journal's identity hashes them (docs/journal.md).
+%   every file loaded since load_application/2 began but indigologd's own
+%   Prolog (this directory, which stands in for the legacy systems' files
+%   too) and SWI-Prolog's libraries, sorted. The journal's identity hashes
+%   them (docs/journal.md).
 application_sources(Files) :-
     source_dir(Own),
     current_prolog_flag(home, Home),
     findall(File,
             ( source_file(File),
+              \+ loaded_before_application(File),
               \+ under(File, Own),
               \+ under(File, Home),
               exists_file(File)
@@ -75,7 +77,7 @@ under(File, Dir) :-
     atom_concat(Dir, '/', Prefix),
     sub_atom(File, 0, _, _, Prefix).
 
-:- dynamic collecting_load_errors/0.
+:- dynamic collecting_load_errors/0, loaded_before_application/1.
 
 %!  load_application(+Files:list, -Errors:list(string)) is det.
 %
@@ -85,6 +87,8 @@ under(File, Dir) :-
 %   were reported. Warnings are printed as usual and are not errors.
 load_application(Files, Errors) :-
     must_be(list, Files),
+    retractall(loaded_before_application(_)),
+    forall(source_file(File), assertz(loaded_before_application(File))),
     nb_setval(indigologd_load_errors, []),
     setup_call_cleanup(
         assertz(collecting_load_errors),
