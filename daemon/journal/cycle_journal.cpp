@@ -212,10 +212,17 @@ void CycleJournal::before_action(long step, const em::ActionOrder& order) {
                            : writer_->append("action", {{"step", step}, {"term", order.action}, {"device", order.device},
                                                         {"sensing", order.sensing}});
     // An action of the internal device leaves nothing outside the daemon:
-    // lost in a crash, it is simply done again, so it waits for the next
-    // sync (a device's action, an `ok`, the end, or every kInternalBatch
-    // records, which bounds what a crash makes the resume redo).
-    if (order.device == em::InternalDevice::kName && ++unsynced_internal_ < kInternalBatch) return;
+    // lost in a crash, it is simply done again, so it is not synced; it is
+    // made durable by the next sync (a device's action, an `ok`, the end).
+    // Every kInternalBatch records what gathered is written to the file
+    // (no fdatasync: it outlives a crash of the process, not a power cut),
+    // which bounds what a crash makes the resume redo, and the memory.
+    if (order.device == em::InternalDevice::kName) {
+        if (++unsynced_internal_ < kInternalBatch) return;
+        unsynced_internal_ = 0;
+        writer_->write_out();
+        return;
+    }
     unsynced_internal_ = 0;
     writer_->sync(seq);
 }

@@ -205,6 +205,23 @@ void JournalWriter::sync(long seq) {
     }
 }
 
+void JournalWriter::write_out() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!failure_.empty()) throw std::runtime_error(failure_);
+    // Under the lock, so that lines reach the file in seq order: a sync
+    // leader writes outside it, so none may be under way.
+    if (syncing_ || buffer_.empty()) return;
+    try {
+        write_fd(fd_, buffer_);
+    } catch (const std::system_error& error) {
+        failure_ = "cannot write the journal " + path_ + ": " + error.code().message();
+        synced_changed_.notify_all();
+        throw std::runtime_error(failure_);
+    }
+    written_bytes_ += static_cast<long>(buffer_.size());
+    buffer_.clear();
+}
+
 long JournalWriter::append_durable(const std::string& kind, const nlohmann::ordered_json& fields) {
     const long seq = append(kind, fields);
     sync(seq);

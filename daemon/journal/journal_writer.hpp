@@ -62,6 +62,10 @@ public:
     long appended_since_compaction() const;
     // Blocks until every record up to `seq` is on stable storage. Any thread.
     void sync(long seq);
+    // Writes what was appended to the file, without fdatasync: it outlives
+    // a crash of the process (the kernel has it), not a power cut. Skipped
+    // while another thread syncs (that thread writes it soon). Any thread.
+    void write_out();
     // append + sync.
     long append_durable(const std::string& kind, const nlohmann::ordered_json& fields);
 

@@ -397,4 +397,23 @@ TEST_F(JournalTest, HandWrittenStepRecordsAreTheSameJsonAsTheGeneralOnes) {
     EXPECT_EQ(read.records[3]["outcome"], "ok");
 }
 
+TEST_F(JournalTest, InternalActionsReachTheFileInBatchesWithoutFdatasync) {
+    cycle::ExogQueue queue;
+    auto j = CycleJournal::start(path_, identity(), queue);
+    const long syncs = j->writer().syncs();
+    em::ActionOrder internal = order("tick");
+    internal.device = "internal";
+    for (int step = 1; step <= 200; ++step) {
+        j->before_action(step, internal);
+        j->after_action(step, "tick", "ok");
+    }
+    EXPECT_EQ(j->writer().syncs(), syncs) << "an internal action is never synced on its own";
+    const journal::JournalContents read = journal::read_journal(path_);
+    // The first batch of 128 intents (with the outcomes before the 128th) is in the file.
+    EXPECT_GE(read.records.size(), 255u);
+    EXPECT_LT(read.records.size(), 400u) << "what follows the last batch waits in memory";
+    j->before_action(201, order("look"));  // a device's action: synced, with all before it
+    EXPECT_EQ(journal::read_journal(path_).records.size(), 401u);
+}
+
 }  // namespace
