@@ -18,7 +18,11 @@
 % No initialization/1 here, and goal(true): a state keeps the goals it was
 % started with, and the daemon must not run this one when it starts from it.
 save_indigologd_state(Source, Out) :-
+    % Read by prolog/legacy/legacy.pl: its imports into user are made when
+    % the state starts, not saved in it.
+    create_prolog_flag(indigologd_saving_state, true, [type(boolean)]),
     load_files(user:Source, [silent(true)]),
+    set_prolog_flag(indigologd_saving_state, false),
     % class(development): the state keeps the flags of a normal start
     % (autoload on, so a domain's calls to libraries still autoload).
     % The temporary name and the rename keep a half-written state from

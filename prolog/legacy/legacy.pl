@@ -18,10 +18,33 @@ changed.
 :- use_module(devices, []).
 :- use_module(vanilla, []).
 :- use_module(agent, []).
-:- user:use_module(lib/tools).
-:- user:use_module(lib/ecl).
-:- user:use_module(entry, [indigolog/0, indigolog/1]).
-:- user:use_module(devices, [device_manager/4]).
+% The library of the old lib/ and the entry points, imported into `user`.
+% An application may define one of these itself (main_ecl.pl's
+% type_prolog(ecl)): an import into `user` made by use_module gives way to
+% the application's definition (a weak import), but an import restored from
+% a saved state does not (SWI-Prolog 9.0.4: "No permission to redefine
+% imported_procedure"). So the build's saved state (daemon/prolog/
+% save_state.pl) is made without them, and a start from it makes them
+% then, as a start from the sources does here.
+import_into_user :-
+    legacy_dir(Dir),                    % restored: no load context to resolve paths by
+    directory_file_path(Dir, 'lib/tools', Tools),
+    directory_file_path(Dir, 'lib/ecl', Ecl),
+    directory_file_path(Dir, entry, Entry),
+    directory_file_path(Dir, devices, Devices),
+    user:use_module(Tools),
+    user:use_module(Ecl),
+    user:use_module(Entry, [indigolog/0, indigolog/1]),
+    user:use_module(Devices, [device_manager/4]).
+
+:- dynamic legacy_dir/1.
+:- prolog_load_context(directory, Dir), retractall(legacy_dir(_)), assertz(legacy_dir(Dir)).
+
+:- (   current_prolog_flag(indigologd_saving_state, true)
+   ->  true
+   ;   import_into_user
+   ).
+:- initialization(import_into_user, restore).
 
 % gexec/2 meant what each generation's transfinal-ext.pl made of it.
 :- multifile transfinal:legacy_semantics/2.

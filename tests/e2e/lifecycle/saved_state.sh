@@ -34,4 +34,13 @@ run legacy_sources -u INDIGOLOGD_HOME INDIGOLOGD_NO_STATE=1 -- "$main" --control
 legacy=$(trace_terms action "$E2E_TMP/legacy_state.jsonl")
 [ -n "$legacy" ] || fail "no action from the legacy main file's run"
 expect_eq "legacy actions, state and sources" "$(trace_terms action "$E2E_TMP/legacy_sources.jsonl")" "$legacy"
+# An application that defines a predicate the legacy layer imports into
+# user (type_prolog/1, as the 2015 Wumpus-FLUX main_ecl.pl does): its own
+# definition wins from the state too (a state's restored imports would
+# refuse it: "No permission to redefine imported_procedure").
+own="$(dirname "$0")/lib/own_type_prolog.pl"
+run own_state -u INDIGOLOGD_NO_STATE -u INDIGOLOGD_HOME -- "$own"
+run own_sources -u INDIGOLOGD_HOME INDIGOLOGD_NO_STATE=1 -- "$own"
+expect_eq "own type_prolog/1, from the state" "say(ecl)" "$(trace_terms action "$E2E_TMP/own_state.jsonl")"
+expect_eq "own type_prolog/1, from the sources" "say(ecl)" "$(trace_terms action "$E2E_TMP/own_sources.jsonl")"
 pass "the saved state runs applications as the sources do"
