@@ -75,6 +75,7 @@ system_file(interpreters, indigolog,              indigolog).
 system_file(interpreters, indigolog_plain,        vanilla).
 system_file(interpreters, transfinal,             transfinal).
 system_file(interpreters, 'indigolog-vanilla_swi', vanilla).
+system_file(interpreters, 'indigolog-vanilla_ecl', vanilla).
 system_file(interpreters, 'indigolog-vanilla',    vanilla).
 system_file(interpreters, indigolog_vanilla,      vanilla).
 system_file(flux,         flux,                   flux).

@@ -12,9 +12,9 @@
 source "$(dirname "$0")/../lib/common.sh"
 
 dir=tests/legacy/gen2002/Examples/VanillaRoom
-room() {  # CONTROLLER INPUT-TEXT NAME
+room() {  # CONTROLLER INPUT-TEXT NAME [MAIN-FILE]
   printf "$2" >"$E2E_TMP/$3.in"
-  (cd "$dir" && timeout 30 "$INDIGOLOGD" main_swi.pl --controller "$1" --trace "$E2E_TMP/$3.jsonl" \
+  (cd "$dir" && timeout 30 "$INDIGOLOGD" "${4:-main_swi.pl}" --controller "$1" --trace "$E2E_TMP/$3.jsonl" \
      <"$E2E_TMP/$3.in" >"$E2E_TMP/$3.out" 2>"$E2E_TMP/$3.log")
 }
 order() {  # FILE: actions and exogenous actions (!A), in trace order
@@ -28,6 +28,12 @@ room busy 'nil.\nwarmer.\nwarmer.\nnil.\nknock.\nnil.\nnil.\nopen.\nnil.\ncooler
   || fail "busy: exit $? (log: $(cat "$E2E_TMP/busy.log"))"
 expect_eq "busy" "start_interrupts !warmer !warmer fan(on) !knock check_door stop_interrupts" \
   "$(order "$E2E_TMP/busy.jsonl")"
+# The same from the ECLiPSe main file (indigolog-vanilla_ecl: the same
+# interpreter, not a file of the application's own).
+room busy 'nil.\nwarmer.\nwarmer.\nnil.\nknock.\nnil.\nnil.\nopen.\nnil.\ncooler.\ncooler.\nnil.\nnil.\n' busy_ecl main_ecl.pl \
+  || fail "busy, main_ecl.pl: exit $? (log: $(cat "$E2E_TMP/busy_ecl.log"))"
+expect_eq "busy, main_ecl.pl" "start_interrupts !warmer !warmer fan(on) !knock check_door stop_interrupts" \
+  "$(order "$E2E_TMP/busy_ecl.jsonl")"
 grep -q '"term":"check_door","device":"vanilla","n":3,"outcome":"nil"' "$E2E_TMP/busy.jsonl" \
   || fail "busy: check_door outcome: $(grep check_door "$E2E_TMP/busy.jsonl")"
 grep -q '"term":"stop_interrupts","device":"vanilla"' "$E2E_TMP/busy.jsonl" \

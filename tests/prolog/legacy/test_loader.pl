@@ -84,6 +84,7 @@ test(components_by_path) :-
                             '../../lib/systemvar'-systemvar,
                             'lib/alpha_star'-alpha_star,
                             '../../Interpreters/indigolog-vanilla_swi'-vanilla,
+                            '../../Interpreters/indigolog-vanilla_ecl'-vanilla,
                             'interpreters/indigolog_plain'-vanilla,
                             '../../Env/dev_managers.pl'-dev_managers,
                             '../../config.pl'-config ]),
