@@ -416,4 +416,40 @@ TEST_F(JournalTest, InternalActionsReachTheFileInBatchesWithoutFdatasync) {
     EXPECT_EQ(journal::read_journal(path_).records.size(), 401u);
 }
 
+TEST_F(JournalTest, ACompactionThatCannotWriteKeepsTheJournalAsItWas) {
+    cycle::ExogQueue queue;
+    auto j = CycleJournal::start(path_, identity(), queue);
+    j->set_compaction(2);
+    j->before_action(1, order("incr"));
+    j->after_action(1, "incr", "ok");
+    j->before_action(2, order("incr"));
+    // The new file cannot be made (its temporary name is taken by a directory).
+    std::filesystem::create_directory(path_ + ".tmp");
+    ASSERT_TRUE(j->compaction_due());
+    journal::RunSnapshot snapshot;
+    snapshot.step = 2;
+    snapshot.state = "s";
+    j->compact(snapshot);
+    EXPECT_EQ(j->compactions(), 0);
+    EXPECT_FALSE(j->compaction_due()) << "not tried again at once";
+    j->after_action(2, "incr", "ok");
+    j->before_action(3, order("look"));  // the journal goes on: synced, readable
+    journal::JournalContents read = journal::read_journal(path_);
+    ASSERT_EQ(read.records.size(), 5u);
+    EXPECT_EQ(read.records[4]["term"], "look");
+    // Once it can, it compacts.
+    std::filesystem::remove(path_ + ".tmp");
+    for (int step = 4; step < 8; ++step) {
+        j->after_action(step - 1, "x", "ok");
+        j->before_action(step, order("incr"));
+    }
+    ASSERT_TRUE(j->compaction_due());
+    snapshot.step = 7;
+    j->compact(snapshot);
+    EXPECT_EQ(j->compactions(), 1);
+    read = journal::read_journal(path_);
+    ASSERT_FALSE(read.records.empty());
+    EXPECT_EQ(read.records[0]["kind"], "snapshot");
+}
+
 }  // namespace
