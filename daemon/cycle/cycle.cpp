@@ -627,7 +627,13 @@ void Cycle::compact_journal() {
     term_t args = PL_new_term_refs(3);
     prolog::put(args, program_);
     prolog::put(args + 1, history_);
-    if (!snapshot_text_.call(args)) throw PrologError("run_snapshot:snapshot_text/3 failed");
+    try {
+        if (!snapshot_text_.call(args)) throw PrologError("run_snapshot:snapshot_text/3 failed");
+    } catch (const PrologError& error) {
+        // The run does not depend on it: it goes on, its journal uncompacted.
+        journal_->refuse_snapshots(error.what());
+        return;
+    }
     term_t text = PL_new_term_ref();
     if (!PL_get_arg(1, args + 2, text)) throw PrologError("run_snapshot:snapshot_text/3: no result");
     char* chars = nullptr;

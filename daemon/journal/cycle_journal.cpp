@@ -201,10 +201,16 @@ void CycleJournal::absorbed(long step, const std::vector<em::ExogEvent>& entered
     writer_->append("absorb", {{"step", step}, {"events", std::move(events)}});
 }
 
-void CycleJournal::before_action(long step, const em::ActionOrder& order) {
-    // By hand (the record of every step); text beyond ASCII goes through nlohmann-json.
+// The records of every step are written by hand (no JSON DOM per step):
+// `,"step":N,"term":T` into fields_; false for text beyond ASCII, which
+// then goes through nlohmann-json.
+bool CycleJournal::step_fields(long step, const std::string& term) {
     fields_.assign(",\"step\":").append(std::to_string(step)).append(",\"term\":");
-    bool plain = wire::append_json_string(fields_, order.action);
+    return wire::append_json_string(fields_, term);
+}
+
+void CycleJournal::before_action(long step, const em::ActionOrder& order) {
+    bool plain = step_fields(step, order.action);
     fields_.append(",\"device\":");
     plain = plain && wire::append_json_string(fields_, order.device);
     fields_.append(",\"sensing\":").append(order.sensing ? "true" : "false");
@@ -228,8 +234,7 @@ void CycleJournal::before_action(long step, const em::ActionOrder& order) {
 }
 
 void CycleJournal::after_action(long step, const std::string& term, const std::string& outcome, bool dropped) {
-    fields_.assign(",\"step\":").append(std::to_string(step)).append(",\"term\":");
-    bool plain = wire::append_json_string(fields_, term);
+    bool plain = step_fields(step, term);
     fields_.append(",\"outcome\":");
     plain = plain && wire::append_json_string(fields_, outcome);
     if (plain && !dropped) {

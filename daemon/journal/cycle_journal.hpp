@@ -123,6 +123,7 @@ private:
     };
     CycleJournal(cycle::ExogQueue& queue, long seed) : queue_(queue), seed_(seed) {}
     void finish_replay();
+    bool step_fields(long step, const std::string& term);
 
     cycle::ExogQueue& queue_;
     long seed_;

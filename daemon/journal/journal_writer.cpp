@@ -60,13 +60,30 @@ void replace_file(const std::string& path, const std::string& data) {
     sync_directory(path);
 }
 
+// `,"key":value...` of `fields` (an object), nothing for none.
+std::string fields_text_of(const nlohmann::ordered_json& fields) {
+    if (fields.empty()) return std::string();
+    // Term texts come from Prolog and the network: a bad byte must not stop the journal.
+    std::string text = fields.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    text.front() = ',';
+    text.pop_back();
+    return text;
+}
+
+// The one place a record's line is put together: seq and kind first.
+std::string record_line(long seq, const std::string& kind, const std::string& fields_text) {
+    std::string line;
+    line.reserve(fields_text.size() + kind.size() + 32);
+    line.append("{\"seq\":").append(std::to_string(seq)).append(",\"kind\":\"");
+    line.append(kind);  // one of ours: no escaping needed
+    line.append("\"").append(fields_text).append("}");
+    return line;
+}
+
 }  // namespace
 
 std::string JournalWriter::line_of(long seq, const std::string& kind, const nlohmann::ordered_json& fields) {
-    nlohmann::ordered_json line = {{"seq", seq}, {"kind", kind}};
-    for (const auto& [key, value] : fields.items()) line[key] = value;
-    // Term texts come from Prolog and the network: a bad byte must not stop the journal.
-    return line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    return record_line(seq, kind, fields_text_of(fields));
 }
 
 JournalWriter::JournalWriter(const std::string& path, const std::vector<std::string>& lines, long next_seq,
@@ -97,29 +114,17 @@ JournalWriter::~JournalWriter() {
 }
 
 long JournalWriter::append(const std::string& kind, const nlohmann::ordered_json& fields, bool retained) {
-    std::string line = line_of(0, kind, fields);  // formatted outside the lock, seq patched in below
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (!failure_.empty()) throw std::runtime_error(failure_);
-    const long seq = next_seq_++;
-    line.replace(line.find("\"seq\":0") + 6, 1, std::to_string(seq));
-    if (retained) retained_.emplace(seq, line);
-    buffer_ += line;
-    buffer_ += '\n';
-    appended_ = seq;
-    return seq;
+    return append_fields_text(kind, fields_text_of(fields), retained);  // formatted outside the lock
 }
 
-long JournalWriter::append_fields_text(const std::string& kind, const std::string& fields_text) {
+long JournalWriter::append_fields_text(const std::string& kind, const std::string& fields_text, bool retained) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!failure_.empty()) throw std::runtime_error(failure_);
     const long seq = next_seq_++;
-    buffer_ += "{\"seq\":";
-    buffer_ += std::to_string(seq);
-    buffer_ += ",\"kind\":\"";
-    buffer_ += kind;  // one of ours: no escaping needed
-    buffer_ += '"';
-    buffer_ += fields_text;
-    buffer_ += "}\n";
+    std::string line = record_line(seq, kind, fields_text);
+    buffer_ += line;
+    buffer_ += '\n';
+    if (retained) retained_.emplace(seq, std::move(line));
     appended_ = seq;
     return seq;
 }
@@ -130,15 +135,14 @@ void JournalWriter::release(long seq) {
 }
 
 long JournalWriter::compact(const std::string& kind, const nlohmann::ordered_json& fields) {
-    std::string record = line_of(0, kind, fields);
+    const std::string fields_text = fields_text_of(fields);
     std::unique_lock<std::mutex> lock(mutex_);
     if (!failure_.empty()) throw std::runtime_error(failure_);
     // Not while another thread writes to the old file: its lines would be
     // lost with it (they are in the new file if retained, or obsolete).
     synced_changed_.wait(lock, [this] { return !syncing_; });
     const long seq = next_seq_;
-    record.replace(record.find("\"seq\":0") + 6, 1, std::to_string(seq));
-    std::string data = header_ + '\n' + record + '\n';
+    std::string data = header_ + '\n' + record_line(seq, kind, fields_text) + '\n';
     for (const auto& [retained_seq, line] : retained_) data += line + '\n';
     replace_file(path_, data);  // throws with nothing changed
     ++next_seq_;

@@ -46,7 +46,7 @@ public:
     long append(const std::string& kind, const nlohmann::ordered_json& fields, bool retained = false);
     // The same for a record whose fields are JSON text already (`,"k":v...`,
     // the cycle's hot records, written by hand: no DOM per step).
-    long append_fields_text(const std::string& kind, const std::string& fields_text);
+    long append_fields_text(const std::string& kind, const std::string& fields_text, bool retained = false);
     // The retained record `seq` is no longer needed after a compaction.
     void release(long seq);
     // Replaces the file, atomically, by the header, the record {"seq":N,

@@ -50,6 +50,11 @@ protected:
     nlohmann::ordered_json identity(const std::string& program = "") {
         return journal::application_identity({app_}, program, "");
     }
+    // An action to the device "dev" at `step`, and its outcome.
+    void act(CycleJournal& j, long step, const std::string& action, const std::string& outcome = "ok") {
+        j.before_action(step, order(action));
+        j.after_action(step, action, outcome);
+    }
     em::ActionOrder order(const std::string& action) {
         em::ActionOrder o;
         o.action = action;
@@ -64,8 +69,7 @@ TEST_F(JournalTest, RecordsAreWrittenAndReadBack) {
     cycle::ExogQueue queue;
     {
         auto j = CycleJournal::start(path_, identity(), queue);
-        j->before_action(1, order("incr"));
-        j->after_action(1, "incr", "ok");
+        act(*j, 1, "incr");
         j->system(2, "stop_interrupts");
         j->end("final");
     }
@@ -93,8 +97,7 @@ TEST_F(JournalTest, TornLastLineIsIgnored) {
     cycle::ExogQueue queue;
     {
         auto j = CycleJournal::start(path_, identity(), queue);
-        j->before_action(1, order("incr"));
-        j->after_action(1, "incr", "ok");
+        act(*j, 1, "incr");
     }
     std::ofstream(path_, std::ios::app) << "{\"seq\":4,\"kind\":\"action\",\"ste";  // crash mid-write
     const journal::JournalContents read = journal::read_journal(path_);
@@ -182,8 +185,7 @@ TEST_F(JournalTest, ResumeReplaysStepsAndServesAcceptedEvents) {
         EXPECT_GT(taken[0].journal_id, 0);
         taken.pop_back();  // only arrive(1) entered the history before the crash
         j->absorbed(0, taken);
-        j->before_action(1, order("incr"));
-        j->after_action(1, "incr", "ok");
+        act(*j, 1, "incr");
         j->before_action(2, order("look"));  // sent, then the crash
     }
     cycle::ExogQueue queue;
@@ -266,15 +268,13 @@ TEST_F(JournalTest, ResumeStartsFromTheSnapshotAndKeepsEventsToServe) {
         auto j = CycleJournal::start(path_, identity(), queue);
         j->set_compaction(4);
         journal::JournalSink sink(*j, queue);
-        j->before_action(1, order("incr"));
-        j->after_action(1, "incr", "ok");
+        act(*j, 1, "incr");
         em::ExogEvent a;
         a.text = "arrive(1)";
         a.source = "port";
         ASSERT_TRUE(sink.offer(a));  // accepted, not in the history at the snapshot
         EXPECT_FALSE(j->compaction_due());
-        j->before_action(2, order("incr"));
-        j->after_action(2, "incr", "ok");
+        act(*j, 2, "incr");
         ASSERT_TRUE(j->compaction_due());
         journal::RunSnapshot snapshot;
         snapshot.step = 2;
@@ -283,8 +283,7 @@ TEST_F(JournalTest, ResumeStartsFromTheSnapshotAndKeepsEventsToServe) {
         j->compact(snapshot);
         EXPECT_EQ(j->compactions(), 1);
         EXPECT_FALSE(j->compaction_due());
-        j->before_action(3, order("look"));
-        j->after_action(3, "look", "7");
+        act(*j, 3, "look", "7");
         std::vector<em::ExogEvent> taken = queue.take_all();
         ASSERT_EQ(taken.size(), 1u);
         j->absorbed(3, taken);
@@ -325,8 +324,7 @@ TEST_F(JournalTest, TheLastPauseSurvivesCompactionAndResume) {
         j->set_compaction(2);
         j->control("pause");
         j->control("resume");
-        j->before_action(1, order("incr"));
-        j->after_action(1, "incr", "ok");
+        act(*j, 1, "incr");
         j->control("pause");
         ASSERT_TRUE(j->compaction_due());
         journal::RunSnapshot snapshot;
@@ -353,8 +351,7 @@ TEST_F(JournalTest, ALargeSnapshotIsNotWrittenAgainBeforeTheFileDoubles) {
     cycle::ExogQueue queue;
     auto j = CycleJournal::start(path_, identity(), queue);
     j->set_compaction(2);
-    j->before_action(1, order("incr"));
-    j->after_action(1, "incr", "ok");
+    act(*j, 1, "incr");
     ASSERT_TRUE(j->compaction_due());
     journal::RunSnapshot snapshot;
     snapshot.step = 1;
@@ -362,14 +359,12 @@ TEST_F(JournalTest, ALargeSnapshotIsNotWrittenAgainBeforeTheFileDoubles) {
     j->compact(snapshot);
     long step = 1;
     for (; step < 20; ++step) {
-        j->before_action(step + 1, order("incr"));
-        j->after_action(step + 1, "incr", "ok");
+        act(*j, step + 1, "incr");
     }
     EXPECT_FALSE(j->compaction_due()) << "40 records on a 50 kB snapshot: not yet";
     while (!j->compaction_due() && step < 5000) {
         ++step;
-        j->before_action(step, order("incr"));
-        j->after_action(step, "incr", "ok");
+        act(*j, step, "incr");
     }
     EXPECT_TRUE(j->compaction_due());
     EXPECT_GT(step, 300) << "due only once the records weigh as much as the snapshot";
@@ -420,8 +415,7 @@ TEST_F(JournalTest, ACompactionThatCannotWriteKeepsTheJournalAsItWas) {
     cycle::ExogQueue queue;
     auto j = CycleJournal::start(path_, identity(), queue);
     j->set_compaction(2);
-    j->before_action(1, order("incr"));
-    j->after_action(1, "incr", "ok");
+    act(*j, 1, "incr");
     j->before_action(2, order("incr"));
     // The new file cannot be made (its temporary name is taken by a directory).
     std::filesystem::create_directory(path_ + ".tmp");
