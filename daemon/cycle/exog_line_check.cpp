@@ -1,5 +1,7 @@
 #include "cycle/exog_line_check.hpp"
 
+#include "cycle/plain_term_line.hpp"
+
 #include "prolog/frame.hpp"
 #include "prolog/predicate.hpp"
 #include "prolog/prolog_error.hpp"
@@ -47,6 +49,8 @@ void put_options(term_t list, std::size_t max_length, std::size_t max_depth) {
 struct ExogLineCheck::Prolog {
     prolog::Predicate use_module{"user", "use_module", 1};
     prolog::Predicate exog_line{"exog_port", "exog_line", 4};
+    prolog::Predicate plain_line_kind{"exog_port", "plain_line_kind", 2};
+    prolog::Predicate current_functor{"system", "current_functor", 2};
 };
 
 ExogLineCheck::ExogLineCheck(std::string prolog_dir, std::size_t max_term_chars, std::size_t max_term_depth)
@@ -67,6 +71,90 @@ void ExogLineCheck::prepare() {
 }
 
 ExogLineCheck::Decision ExogLineCheck::decide(std::string_view line) {
+    prepare();
+    // Most lines are plain (`ping(12)`): read here they cost a few
+    // microseconds against the reader's tens (positions, the functor scan),
+    // on the path of every event to a waiting or thinking agent.
+    if (line.size() <= max_term_chars_) {
+        if (std::optional<Decision> plain = decide_plain(line)) return *plain;
+    }
+    return decide_in_prolog(line);
+}
+
+std::optional<ExogLineCheck::Decision> ExogLineCheck::decide_plain(std::string_view line) {
+    const std::optional<PlainTermLine> plain = PlainTermLine::read(line, max_term_depth_);
+    if (!plain) return std::nullopt;
+    const std::vector<PlainTermLine::Node>& nodes = plain->nodes();
+    for (const PlainTermLine::Node& node : nodes) {
+        if (node.kind == PlainTermLine::Node::Kind::compound && !functor_exists(node.name, node.arity))
+            return std::nullopt;
+    }
+    prolog::Frame frame;
+    term_t args = PL_new_term_refs(2);
+    // Preorder nodes into a term: `open` holds the compounds whose
+    // arguments are still being filled, with the next argument's index.
+    struct Open {
+        term_t term;
+        std::size_t next;
+        std::size_t arity;
+    };
+    std::vector<Open> open;
+    for (const PlainTermLine::Node& node : nodes) {
+        term_t target = args;
+        if (!open.empty()) {
+            target = PL_new_term_ref();
+            if (!PL_get_arg(open.back().next, open.back().term, target)) return std::nullopt;
+        }
+        bool put = false;
+        switch (node.kind) {
+            case PlainTermLine::Node::Kind::atom:
+                put = PL_unify_atom_nchars(target, node.name.size(), node.name.data());
+                break;
+            case PlainTermLine::Node::Kind::integer:
+                put = PL_unify_int64(target, node.integer);
+                break;
+            case PlainTermLine::Node::Kind::compound: {
+                atom_t name = PL_new_atom_nchars(node.name.size(), node.name.data());
+                put = PL_unify_functor(target, PL_new_functor(name, node.arity));
+                PL_unregister_atom(name);
+                break;
+            }
+        }
+        if (!put) return std::nullopt;  // out of stack: the full check reports it
+        if (!open.empty() && ++open.back().next > open.back().arity) open.pop_back();  // filled
+        if (node.kind == PlainTermLine::Node::Kind::compound) open.push_back({target, 1, node.arity});
+    }
+    try {
+        if (!prolog_->plain_line_kind.call(args)) return std::nullopt;
+    } catch (const prolog::PrologError&) {
+        return std::nullopt;  // the full check says why, as it always did
+    }
+    const std::string kind = prolog::atomic_text(args + 1);
+    ++plain_decisions_;
+    return Decision{kind, std::string(plain->text())};
+}
+
+bool ExogLineCheck::functor_exists(std::string_view name, std::size_t arity) {
+    std::string key(name);
+    key += '/';
+    key += std::to_string(arity);
+    if (made_functors_.count(key)) return true;
+    prolog::Frame frame;
+    term_t args = PL_new_term_refs(2);
+    if (!PL_put_atom_nchars(args, name.size(), name.data()) ||
+        !PL_put_int64(args + 1, static_cast<int64_t>(arity)))
+        return false;
+    bool exists = false;
+    try {
+        exists = prolog_->current_functor.call(args);
+    } catch (const prolog::PrologError&) {
+        return false;
+    }
+    if (exists) made_functors_.insert(std::move(key));
+    return exists;
+}
+
+ExogLineCheck::Decision ExogLineCheck::decide_in_prolog(std::string_view line) {
     prepare();
     prolog::Frame frame;
     term_t args = PL_new_term_refs(4);

@@ -5,8 +5,10 @@
 // against the domain's exog_action/1 and the run's new-name budget.
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_set>
 
 namespace indigologd::cycle {
 
@@ -26,13 +28,27 @@ public:
     // Loads what the decisions need now (throws PrologError).
     void prepare();
     Decision decide(std::string_view line);
+    // The full check in Prolog alone (what decide() does for any line that
+    // is not plain; the tests compare both).
+    Decision decide_in_prolog(std::string_view line);
+    // How many decisions were made without the reader.
+    std::size_t plain_decisions() const { return plain_decisions_; }
 
 private:
+    // A plain line (plain_term_line.hpp) decided without the reader, or
+    // nothing when the full check is to decide: an error, a functor not
+    // made yet (the new-name budget is the full check's), an operator.
+    std::optional<Decision> decide_plain(std::string_view line);
+    bool functor_exists(std::string_view name, std::size_t arity);
+
     std::string prolog_dir_;
     std::size_t max_term_chars_;
     std::size_t max_term_depth_;
     struct Prolog;  // looked up on the calling thread, once its engine exists
     std::unique_ptr<Prolog> prolog_;
+    // Functors known to exist: SWI-Prolog never frees one once made.
+    std::unordered_set<std::string> made_functors_;
+    std::size_t plain_decisions_ = 0;
 };
 
 }  // namespace indigologd::cycle

@@ -1,6 +1,7 @@
 :- module(exog_port,
           [ exog_line/3,              % +Line, -Kind, -Text
             exog_line/4,              % +Line, -Kind, -Text, +Options
+            plain_line_kind/2,        % +Term, -Kind
             system_request/1,         % ?Name
             line_functors/2           % +Line, -NameArities
           ]).
@@ -69,6 +70,32 @@ exog_line(Line, Kind, Text, Options) :-
     ;   Decision = error(format("unreadable line", []))
     ),
     decision_reply(Decision, Kind, Text).
+
+%!  plain_line_kind(+Term, -Kind) is semidet.
+%
+%   The decision exog_line/4 makes for a line that is Term's writeq/1 text,
+%   for the plain lines the C++ side reads itself (daemon/cycle/plain_term_line.hpp:
+%   ground, made of names and integers without layout, functors that exist
+%   already): Kind is `system` or `action`. Fails where exog_line/4 is to
+%   decide: an error, or a functor that is an operator (writeq/1 writes
+%   `dynamic a`, not `dynamic(a)`, so the line is not the canonical text).
+plain_line_kind(Term, Kind) :-
+    \+ operator_functor(Term),
+    (   atom(Term), system_request(Term)
+    ->  Kind = system
+    ;   domain_exog_action(Term)
+    ->  Kind = action
+    ).
+
+operator_functor(Term) :-
+    compound(Term),
+    compound_name_arity(Term, Name, Arity),
+    (   Arity =< 2,
+        current_op(_, _, user:Name)
+    ->  true
+    ;   arg(_, Term, Arg),
+        operator_functor(Arg)
+    ).
 
 decide(Line, limits(MaxLength, MaxDepth, MaxNew), Decision) :-
     string_length(Line, Length),

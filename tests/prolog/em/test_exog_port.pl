@@ -207,3 +207,24 @@ test(a_line_that_does_not_read_spends_nothing) :-
     assertion(Spent == 0).
 
 :- end_tests(exog_port_functor_budget).
+
+% plain_line_kind/2: the decision for a line the C++ side read itself.
+:- begin_tests(exog_port_plain_lines).
+
+test(action) :-
+    plain_line_kind(on(3), action).
+test(request) :-
+    plain_line_kind(halt, system).
+test(not_an_action, [fail]) :-
+    plain_line_kind(on(x), _).
+test(operator_functor_is_left_to_the_full_check, [fail]) :-
+    plain_line_kind(msg(dynamic(a)), _).
+test(operator_atom_is_plain) :-
+    plain_line_kind(msg(dynamic), action).
+test(same_as_exog_line, [forall(member(T, [on(3), heat, msg(f(a,b)), halt, status, cfg(x)]))]) :-
+    plain_line_kind(T, Kind),
+    format(string(Line), "~q", [T]),
+    exog_line(Line, Kind, Text),
+    format(string(Text), "~q", [T]).
+
+:- end_tests(exog_port_plain_lines).

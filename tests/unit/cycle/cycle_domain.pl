@@ -30,3 +30,13 @@ proc(main, [a, b]).
 
 % Busy for up to S seconds, unless an exogenous event interrupts the step.
 spin(S) :- get_time(T0), repeat, get_time(T), T - T0 > S, !.
+
+% Exogenous actions with arguments, for the port's line check
+% (exog_line_check_test.cpp).
+:- discontiguous exog_action/1.
+exog_action(ping(N)) :- integer(N).
+exog_action(door(Room, State)) :- atom(Room), memberchk(State, [open, closed]).
+exog_action(seen(_)).
+exog_action(dynamic(_)).
+exog_action(moved(_, _)).
+exog_action(oops(_)) :- throw(error(domain_error(room, oops), _)).
