@@ -30,6 +30,16 @@ final_c(conc(E1, E2), H) :-
     final(E2, H).
 
 % pconc: E2 moves only when E1 has no step.
+% An interrupt with a ground condition that does not hold cannot move:
+% skipped at once (the five system interrupts of every
+% prioritized_interrupts/1 step, which nearly always find nothing).
+trans_c(pconc(E1, E2), H, E, H1) :-
+    E1 = interrupt(C, _),
+    ground(C),
+    \+ holds(C, H),
+    !,
+    trans(E2, H, E3, H1),
+    pair(pconc, E1, E3, E).
 trans_c(pconc(E1, E2), H, E, H1) :-
     (   trans(E1, H, E3, H1)
     *-> pair(pconc, E3, E2, E)

@@ -83,6 +83,17 @@ test(system_abort, [true(A-R == [a, exog(abort), abort_exec]-failed)]) :-
     online(prioritized_interrupts([interrupt(true, a)]), [exog([1-abort])], A, R).
 test(system_before_program, [true(E1-H1 == E1-[halt_exec, halt])]) :-
     initializeDB, once(trans(prioritized_interrupts([interrupt(true, a)]), [halt], E1, H1)).
+% An interrupt whose ground condition is false is passed over and kept as
+% it is; once the condition holds, it moves first.
+test(ground_condition_passed_over, [true(E1-H1 == interrupt(haveExecuted(a), b)-[c])]) :-
+    initializeDB,
+    once(trans(pconc(interrupt(haveExecuted(a), b), c), [], E1, H1)).
+test(ground_condition_holds, [true(H1 == [b, a])]) :-
+    initializeDB,
+    once(trans(pconc(interrupt(haveExecuted(a), b), c), [a], _, H1)).
+test(ground_condition_blocked, [fail]) :-
+    initializeDB,
+    trans(pconc(interrupt(haveExecuted(a), b), ?(false)), [], _, _).
 test(stop_when_nothing, [true(A == [stop_interrupts])]) :-
     online(prioritized_interrupts([interrupt(false, a)]), A).
 test(interrupts_running_after_stop, [fail]) :-
