@@ -50,7 +50,9 @@ run journal build/tests/bench/journal_bench
 [ -f tests/bench/exog_ingest_daemon.sh ] && run exog_daemon bash tests/bench/exog_ingest_daemon.sh
 run interrupt bash tests/bench/interrupt_latency.sh
 # reaction_us_idle_p50/p99, reaction_us_busy_p50/p99 and first_action_ms:
-# ping(I) from a client to pong(I) on a device of the benchmark's own.
+# ping(I) from a client to pong(I) on a device of the benchmark's own;
+# reaction_us_relay_p50/p99: the same harness through a relay that does no
+# reasoning (the floor of this machine's sockets and wake-ups).
 run reaction bash tests/bench/reaction.sh
 run inspector bash tests/bench/inspector_overhead.sh
 # soak_rss_kb_100k, soak_rss_kb_1m (1.1M actions: minutes) and port_flood_rss_growth_kb.

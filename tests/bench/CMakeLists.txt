@@ -16,3 +16,7 @@ endif()
 # The reaction benchmark's device (tests/bench/reaction.sh): stamps each order.
 add_executable(reaction_device reaction_device.cpp)
 target_link_libraries(reaction_device PRIVATE indigolog_device_sdk)
+
+# The reaction benchmark's floor (mode relay): the same client and stamping
+# with a relay that does no reasoning.
+add_executable(reaction_relay reaction_relay.cpp)

@@ -7,6 +7,9 @@
 #
 #   reaction_us_idle_p50/p99  the agent is waiting (interrupt(true, wait))
 #   reaction_us_busy_p50/p99  the agent is in a search that never ends
+#   reaction_us_relay_p50/p99 the harness's floor: the same client and
+#                             stamping through reaction_relay, which relays
+#                             each ping as its pong without any reasoning
 #   first_action_ms           daemon process started to pong(0) on the device
 #                             (the best of the runs)
 #
@@ -15,12 +18,14 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 daemon=${INDIGOLOGD:-build/indigologd}
 device=${REACTION_DEVICE:-${BUILD_DIR:-build}/tests/bench/reaction_device}
+relay=${REACTION_RELAY:-${BUILD_DIR:-build}/tests/bench/reaction_relay}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-python3 - "$daemon" "$device" "$tmp" "${EVENTS:-500}" "${GAP_MS:-4}" "${MODES:-idle busy}" <<'PY'
+python3 - "$daemon" "$device" "$tmp" "${EVENTS:-500}" "${GAP_MS:-4}" "${MODES:-idle busy relay}" "$relay" <<'PY'
 import os, random, signal, socket, subprocess, sys, time
 
 daemon, device, tmp, events, gap_ms, modes = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4]), float(sys.argv[5]), sys.argv[6].split()
+relay = sys.argv[7]
 
 def stamps_of(path):
     out = {}
@@ -42,11 +47,14 @@ first_action = []
 for mode in modes:
     stamps = os.path.join(tmp, mode + ".stamps")
     port = 20000 + random.randrange(20000)
-    cmd = [daemon, "tests/bench/reaction_domain.pl", "--program", mode,
-           "--exog-port", str(port), "--trace", os.path.join(tmp, mode + ".trace"),
-           "--log-level", "warn",
-           "--device", "pongdev=%s stamps=%s" % (device, stamps),
-           "--route", "pong(_)=pongdev"]
+    if mode == "relay":
+        cmd = [relay, str(port), stamps]
+    else:
+        cmd = [daemon, "tests/bench/reaction_domain.pl", "--program", mode,
+               "--exog-port", str(port), "--trace", os.path.join(tmp, mode + ".trace"),
+               "--log-level", "warn",
+               "--device", "pongdev=%s stamps=%s" % (device, stamps),
+               "--route", "pong(_)=pongdev"]
     log = open(os.path.join(tmp, mode + ".log"), "w")
     started = time.monotonic_ns()
     proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=log)
@@ -58,7 +66,8 @@ for mode in modes:
                 sys.stderr.write(open(os.path.join(tmp, mode + ".log")).read())
                 sys.exit(1)
             time.sleep(0.001)
-        first_action.append((stamps_of(stamps)["pong(0)"] - started) / 1e6)
+        if mode != "relay":
+            first_action.append((stamps_of(stamps)["pong(0)"] - started) / 1e6)
         sock = None
         while sock is None:
             try:
