@@ -6,6 +6,7 @@
 
 #include <SWI-Prolog.h>
 
+#include <random>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,41 @@ TEST_F(ExogLineCheckTest, PlainLinesGetTheFullChecksDecision) {
             EXPECT_EQ(fast.text, slow.text) << line << " (round " << round << ")";
         }
     }
+}
+
+namespace {
+
+// A random term written the plain way: names, integers, nesting.
+std::string random_term(std::mt19937& random, int depth) {
+    static const char* names[] = {"ping", "seen", "door", "moved", "dynamic", "kitchen", "open", "halt", "x_Y"};
+    static const char* integers[] = {"0", "7", "-3", "12", "123456789012345678"};
+    const std::string name = names[random() % 9];
+    if (depth == 0 || random() % 3 == 0) return random() % 4 == 0 ? integers[random() % 5] : name;
+    std::string term = name + "(";
+    const int arity = 1 + static_cast<int>(random() % 3);
+    for (int i = 0; i < arity; ++i) term += (i ? "," : "") + random_term(random, depth - 1);
+    return term + ")";
+}
+
+}  // namespace
+
+TEST_F(ExogLineCheckTest, RandomLinesGetTheFullChecksDecision) {
+    // Random plain terms, and the same with one piece put in somewhere
+    // (layout, quotes, a leading zero, a variable, a bracket): whatever
+    // the C++ reader accepts, the decision and the text are the full check's.
+    std::mt19937 random(18);
+    const std::string pieces[] = {" ", ".", "'", "[]", "X", "0", "(", ")", ",", "-", "%"};
+    ExogLineCheck full{indigologd::prolog::Runtime::prolog_dir(), 4096, 4};
+    const std::size_t plain_before = check_.plain_decisions();
+    for (int i = 0; i < 3000; ++i) {
+        std::string line = random_term(random, 5);
+        if (random() % 2) line.insert(random() % (line.size() + 1), pieces[random() % 11]);
+        const ExogLineCheck::Decision slow = full.decide_in_prolog(line);
+        const ExogLineCheck::Decision fast = check_.decide(line);
+        ASSERT_EQ(fast.kind, slow.kind) << line;
+        ASSERT_EQ(fast.text, slow.text) << line;
+    }
+    EXPECT_GT(check_.plain_decisions(), plain_before + 40);  // the test did reach the C++ reader
 }
 
 TEST_F(ExogLineCheckTest, DecidesPlainEventsAndRequestsWithoutTheReader) {
