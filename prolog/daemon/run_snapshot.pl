@@ -13,7 +13,9 @@ it, and a resume starts from the snapshot rather than from the beginning.
 
 What the database is, is said by the modules that keep it, through the
 multifile hooks below: each names the dynamic predicates and the flags
-that change while a program runs (state_predicate/1, state_flag/1). Caches
+that change while a program runs (state_predicate/1, state_flag/1), and
+the state kept elsewhere (a trie), as a term to save and to put back
+(state_term/3). Caches
 are left out: a resumed run starts with them empty, as a new run does.
 The dynamic predicates of `user` (the application's own, changed by its
 code with assert/retract) are always part of it, but not the multifile
@@ -33,6 +35,7 @@ whole run in the journal, as before.
 :- multifile
     state_predicate/1,            % Module:Name/Arity
     state_flag/1,                 % Key of a flag (get_flag/2)
+    state_term/3,                 % Name, :Save, :Restore
     refuses/1.                    % Reason: this state cannot be saved
 :- dynamic refuses/1.             % also asserted while a run lasts
 
@@ -44,6 +47,13 @@ whole run in the journal, as before.
 %!  state_flag(?Key) is nondet.
 %
 %   Hook. The flag Key (get_flag/2) is part of a run's state.
+
+%!  state_term(?Name, :Save, :Restore) is nondet.
+%
+%   Hook. Part of a run's state is kept outside dynamic predicates and
+%   flags (a trie): call(Save, Term) gives it as a term (one that text can
+%   hold), and call(Restore, Term), after the projector's initializeDB/0,
+%   puts it back. Name tells the parts apart in a snapshot.
 
 %!  refuses(-Reason) is semidet.
 %
@@ -60,7 +70,9 @@ snapshot_text(Program, History, Result) :-
     (   refuses(Reason)
     ->  Result = refused(Reason)
     ;   snapshot_format(Format),
-        predicates_state(Predicates),
+        predicates_state(Predicates0),
+        terms_state(Terms),
+        append(Predicates0, Terms, Predicates),
         flags_state(Flags),
         Snapshot = indigologd_snapshot(Format, Program, History, Predicates, Flags),
         writable(Snapshot, Result)
@@ -109,6 +121,14 @@ clause_of(Module, Head, Clause) :-
     ;   Clause = (Head :- Body)
     ).
 
+% Each part of the state a state_term/3 hook names is saved as
+% term(Name, Term) among the predicates' clauses (a snapshot without any
+% is restored as before).
+terms_state(Terms) :-
+    findall(Name-Save, state_term(Name, Save, _), Pairs0),
+    sort(Pairs0, Pairs),
+    findall(term(Name, Term), ( member(Name-Save, Pairs), call(Save, Term) ), Terms).
+
 flags_state(Flags) :-
     findall(Key, state_flag(Key), Keys0),
     sort(Keys0, Keys),
@@ -129,6 +149,12 @@ restore_snapshot(Text, Program, History) :-
     maplist(restore_predicate, Predicates),
     maplist(restore_flag, Flags).
 
+restore_predicate(term(Name, Term)) :-
+    !,
+    (   state_term(Name, _, Restore)
+    ->  call(Restore, Term)
+    ;   throw(error(existence_error(state_term, Name), _))
+    ).
 restore_predicate(clauses(Module:Name/Arity, Clauses)) :-
     functor(Head, Name, Arity),
     (   current_predicate(Module:Name/Arity)

@@ -49,8 +49,7 @@ database too, so rolling never changes what a program does.
 
 :- dynamic
     db_val/2,             % Fluent, Value: progressed value ('$unknown' if forgotten)
-    db_gval/3,            % Hash, Fluent, Value: the same for a ground Fluent while \+ db_general
-    db_executed/2,        % Key, Action: an action rolled past (Key: executed_key/2)
+    store/2,              % Name, Trie: the stores of rolled values and actions (new_stores/0)
     db_sensed/2,          % Action, Outcome: last outcome of a rolled sensing action
     cached_val/4,         % Fluent, Length, History, Value
     defined/1,            % Name/Arity of a domain predicate that exists
@@ -66,13 +65,16 @@ database too, so rolling never changes what a program does.
 % The rolled database is part of a run's state, for the journal's
 % snapshots (prolog/daemon/run_snapshot.pl); the caches are not.
 :- multifile run_snapshot:state_predicate/1, run_snapshot:state_flag/1.
+% The two stores are tries, not predicates: they are saved as lists
+% (stores_state/1) and put back (restore_stores/1).
+:- multifile run_snapshot:state_term/3.
 run_snapshot:state_predicate(bat:db_val/2).
-run_snapshot:state_predicate(bat:db_gval/3).
-run_snapshot:state_predicate(bat:db_executed/2).
 run_snapshot:state_predicate(bat:db_sensed/2).
 run_snapshot:state_predicate(bat:db_general/0).
 run_snapshot:state_predicate(bat:warned_missing/1).
 run_snapshot:state_flag(bat_last_stop).
+run_snapshot:state_flag(bat_seq).
+run_snapshot:state_term(bat_stores, bat:stores_state, bat:restore_stores).
 
 %!  default_roll_policy(-Policy) is det.
 %
@@ -101,16 +103,16 @@ default_roll_policy(roll(10, 20, 0)).
 %   are scanned quickly.
 initializeDB :-
     retractall(db_val(_, _)),
-    retractall(db_gval(_, _, _)),
-    retractall(db_executed(_, _)),
+    new_stores,
     retractall(db_sensed(_, _)),
     set_flag(bat_last_stop, 0),
+    set_flag(bat_seq, 0),
     retractall(cached_val(_, _, _, _)),
     retractall(db_general),
     retractall(warned_missing(_)),
     index_domain,
-    effect_clauses,
     index_fluents,
+    effect_clauses,                     % after index_fluents: compiling needs it
     roll_policy:update_policy(bat),
     retractall(condition_form(_, _, _)),
     set_flag(bat_forms, 0),
@@ -363,22 +365,22 @@ executed(A, H) :-
     !,
     (   memberchk(A, H)
     ->  true
-    ;   executed_key(A, Key),
-        db_executed(Key, A)
+    ;   store(executed, T),
+        trie_lookup(T, A, _)
     ->  true
     ).
 executed(A, H) :-
     (   member(A, H)
-    ;   db_executed(_, A)
+    ;   rolled_executed(A)
     ).
 
-% Rolled-past actions are found by a hash of the action: a run may have
-% executed many distinct ones.
-executed_key(A, Key) :-
-    (   ground(A)
-    ->  term_hash(A, Key)
-    ;   Key = nonground
-    ).
+% The rolled-past actions that unify with A, most recently executed first
+% (as a full history would give them).
+rolled_executed(A) :-
+    store(executed, T),
+    findall(S-A, trie_gen(T, A, S), Pairs),
+    sort(1, @>=, Pairs, Newest),
+    member(_-A, Newest).
 
 % kwhether: every fluent of C has a known value at H.
 known(C, H) :-
@@ -466,7 +468,10 @@ subf_list([T|Ts], [T1|Ts1], H) :-
 fluent_value(F, V, H) :-
     ground(F),
     !,
-    (   value(F, V0, H)
+    (   (   H == []                     % what value/3 gives, without the cache
+        ->  db_value(F, V0)
+        ;   value(F, V0, H)
+        )
     ->  V0 \== '$unknown',
         V = V0
     ;   missing_value(F),
@@ -558,18 +563,26 @@ db_value(F, V) :-
     ->  V = V0
     ).
 
-% The progressed value of F. Values of ground fluents are kept by the
-% hash of the fluent (db_gval/3: found and replaced in constant time, as
-% many fluents share a name); once a non-ground fluent has a value
-% (db_general), every value is in db_val/2, newest first.
+% The progressed value of F. Values of ground fluents are kept in a trie
+% (the `values` store: found and replaced in one call each, where a
+% retract and an assert cost many times more); once a non-ground fluent
+% has a value (db_general), every value is in db_val/2, newest first. A
+% value in the store is Seq-Value, Seq telling the newest value of the
+% instances of a non-ground F.
 stored_value(F, V) :-
     (   db_general
     ->  db_val(F, V)
-    ;   ground(F)
-    ->  term_hash(F, K),
-        db_gval(K, F, V)
-    ;   db_gval(_, F, V)
+    ;   store(values, T),
+        (   ground(F)
+        ->  trie_lookup(T, F, _-V)
+        ;   newest_stored(T, F, V)
+        )
     ).
+
+newest_stored(T, F, V) :-
+    findall(S-(F-V), trie_gen(T, F, S-V), Pairs),
+    max_member(Newest, Pairs),
+    Newest = _-(F-V).
 
 cached_fluent(F) :-
     defined(cache/1),
@@ -633,12 +646,18 @@ sensing_effect(F, V, F, V, _) :-        % assume/4
     fluent(F).
 
 % domain_effect(+A, ?F, -V, +H): A sets F to V by the domain's effect
-% axioms. Its clauses are made by initializeDB/0, one for each kind of
-% effect axiom the domain has (effect_clause/2).
+% axioms. Its clauses are made by initializeDB/0 (effect_clauses/0). An
+% axiom predicate made of facts only, and not dynamic, gets one clause per
+% fact, its condition compiled (compile_condition/3): the action is in the
+% clause head, so a regression passes an action that does not affect the
+% fluent with one failed head unification, and evaluating the condition
+% looks up no form. Any other axiom predicate gets one clause that asks it
+% at each call (effect_clause/2). The clauses come in the order of the
+% axioms either way.
 effect_clauses :-
     retractall(domain_effect(_, _, _, _)),
-    forall(( effect_clause(PI, Clause), defined(PI) ),
-           assertz(Clause)).
+    forall(( effect_clause(PI, Generic), defined(PI) ),
+           axiom_clauses(PI, Generic)).
 
 effect_clause(causes_val/4,
               (domain_effect(A, F, V, H) :- user:causes_val(A, F, V, C), holds(C, H))).
@@ -648,6 +667,154 @@ effect_clause(causes_false/3,
               (domain_effect(A, F, false, H) :- user:causes_false(A, F, C), holds(C, H))).
 effect_clause(forget/2,
               (domain_effect(A, F, '$unknown', _) :- user:forget(A, F))).
+
+axiom_clauses(PI, Generic) :-
+    (   facts_only(PI)
+    ->  forall(axiom_clause(PI, Clause), assertz(Clause))
+    ;   assertz(Generic)
+    ).
+
+% A dynamic predicate may change while the program runs: it is asked at
+% each call.
+facts_only(Name/Arity) :-
+    functor(Head, Name, Arity),
+    \+ predicate_property(user:Head, dynamic),
+    catch(forall(clause(user:Head, Body), Body == true), _, fail).
+
+axiom_clause(causes_val/4, (domain_effect(A, F, V, H) :- Body)) :-
+    clause(user:causes_val(A, F, V, C), true),
+    compile_condition(C, H, Body).
+axiom_clause(causes_true/3, (domain_effect(A, F, true, H) :- Body)) :-
+    clause(user:causes_true(A, F, C), true),
+    compile_condition(C, H, Body).
+axiom_clause(causes_false/3, (domain_effect(A, F, false, H) :- Body)) :-
+    clause(user:causes_false(A, F, C), true),
+    compile_condition(C, H, Body).
+axiom_clause(forget/2, domain_effect(A, F, '$unknown', _)) :-
+    clause(user:forget(A, F), true).
+
+% compile_condition(+C, ?H, -Goal): Goal does what holds(C, H) does, for
+% any instance of C the axiom's head may make at run time. Conjunctions
+% and `true` are unfolded; an atomic condition whose kind does not depend
+% on the instance (no fluent and no proc abbreviation has its name and
+% arity, no control construct) becomes its steps and the goal (as
+% goal_steps//2 would make them for the instance; a variable of C becomes
+% a dyn_step/3, which treats what it is bound to as goal_steps//2 would);
+% anything else is left to holds/2.
+compile_condition(C, H, holds(C, H)) :-
+    var(C),
+    !.
+compile_condition(true, _, true) :- !.
+compile_condition(and(C1, C2), H, (G1, G2)) :- !,
+    compile_condition(C1, H, G1),
+    compile_condition(C2, H, G2).
+compile_condition((C1, C2), H, (G1, G2)) :- !,
+    compile_condition(C1, H, G1),
+    compile_condition(C2, H, G2).
+compile_condition(C, H, Goal) :-
+    fixed_goal(C),
+    !,
+    phrase(compiled_steps(C, C1, H), Steps),
+    append(Steps, [user:C1], Goals),
+    list_conj(Goals, Goal).
+compile_condition(C, H, holds(C, H)).
+
+fixed_goal(C) :-
+    callable(C),
+    functor(C, N, A),
+    \+ holds_construct(N, A),
+    \+ control(N, A),
+    \+ fluent_key(N, A, _),
+    \+ any_fluent_key,
+    \+ maybe_proc(C).
+
+% The conditions holds/2 treats itself (its clauses before holds_atomic/2).
+holds_construct(true, 0).
+holds_construct(false, 0).
+holds_construct(and, 2).
+holds_construct(',', 2).
+holds_construct(or, 2).
+holds_construct(;, 2).
+holds_construct(neg, 1).
+holds_construct(\+, 1).
+holds_construct(impl, 2).
+holds_construct(equiv, 2).
+holds_construct(some, 3).
+holds_construct(some, 2).
+holds_construct(all, 3).
+holds_construct(all, 2).
+holds_construct(kwhether, 1).
+holds_construct(know, 1).
+holds_construct(interrupts_running, 0).
+holds_construct(haveExecuted, 1).
+
+% Called inside a clause body they would act on it, not on a goal.
+control(!, 0).
+control(->, 2).
+control(*->, 2).
+control(:, 2).
+control('|', 2).
+
+maybe_proc(C) :-
+    defined(proc/2),
+    (   predicate_property(user:proc(_, _), dynamic)
+    ->  true
+    ;   catch(\+ \+ clause(user:proc(C, _), _), _, true)
+    ).
+
+list_conj([G], G) :- !.
+list_conj([G|Gs], (G, C)) :-
+    list_conj(Gs, C).
+
+% compiled_steps(+T, -T1, ?H)//: as goal_steps//2, the steps as goals.
+compiled_steps(T, V, H) -->
+    { var(T) },
+    !,
+    [dyn_step(T, V, H)].
+compiled_steps(T, T, _) -->
+    { \+ callable(T) },
+    !.
+compiled_steps(T, V, H) -->
+    { atom(T) },
+    !,
+    compiled_term_step(T, V, H).
+compiled_steps(T, V, H) -->
+    { compound_name_arguments(T, F, Args) },
+    compiled_args(Args, Args1, H),
+    { compound_name_arguments(T1, F, Args1) },
+    compiled_term_step(T1, V, H).
+
+compiled_args([], [], _) --> [].
+compiled_args([A|As], [A1|As1], H) -->
+    compiled_steps(A, A1, H),
+    compiled_args(As, As1, H).
+
+compiled_term_step(T, V, H) -->
+    (   { ground(T) }
+    ->  (   { fluent(T) }
+        ->  [fluent_value(T, V, H)]
+        ;   { V = T }
+        )
+    ;   { may_be_fluent(T) }
+    ->  [value_step(T, V, H)]
+    ;   { V = T }
+    ).
+
+% The steps of a compiled condition (run_steps/2's, one by one).
+value_step(T, V, H) :-
+    (   fluent(T)
+    ->  fluent_value(T, V, H)
+    ;   V = T
+    ).
+
+dyn_step(T, V, H) :-
+    (   var(T)
+    ->  V = T
+    ;   \+ callable(T)
+    ->  V = T
+    ;   phrase(goal_steps(T, V), Steps),
+        run_steps(Steps, H)
+    ).
 
                  /*******************************
                  *      SENSING AND ACTIONS     *
@@ -760,28 +927,47 @@ roll_db(H, H1) :-
     (   kept_actions(bat, N)
     ->  split_history(N, H, H1, Old),
         reverse(Old, Chrono),
-        progress_all(Chrono),
+        get_flag(bat_seq, S0),
+        progress_all(Chrono, S0, S),
+        set_flag(bat_seq, S),
         clear_cache
     ;   H1 = H
     ).
 
-progress_all([]).
-progress_all([A|As]) :-
-    progress(A),
-    progress_all(As).
+% S0 and S number the changes to the stores (the sequence numbers of
+% store_effect/2 and remember_executed/2), counted here rather than in a
+% flag: a flag update costs more than a store update.
+progress_all([], S, S).
+progress_all([A|As], S0, S) :-
+    progress(A, S0, S1),
+    progress_all(As, S1, S).
 
-
-% progress(+A): apply A to the database; each effect is computed in the
-% database the previous actions produced, all before any is stored.
-progress(A) :-
+% progress(+A, +S0, -S): apply A to the database; each effect is computed
+% in the database the previous actions produced, all before any is
+% stored.
+progress(A, S0, S) :-
     clear_cache,
-    findall(F-V, effect_any(A, F, V, []), Effects0),
-    (   Effects0 = [_]
-    ->  Effects = Effects0
-    ;   first_per_fluent(Effects0, Effects)
+    effects(A, Effects),
+    store_effects(Effects, S0, S1),
+    remember(A, S1),
+    S is S1 + 1.
+
+% effects(+A, -Effects): the F-V effects of A in the database, as
+% findall/3 would list them, the first per fluent. Collected in a term
+% changed in place: findall/3 costs more than the rest of an action.
+effects(A, Effects) :-
+    Acc = effects([]),
+    (   effect_any(A, F, V, []),
+        arg(1, Acc, Es),
+        nb_setarg(1, Acc, [F-V|Es]),
+        fail
+    ;   arg(1, Acc, Rev)
     ),
-    store_effects(Effects),
-    remember(A).
+    (   Rev = [_]
+    ->  Effects = Rev
+    ;   reverse(Rev, Effects0),
+        first_per_fluent(Effects0, Effects)
+    ).
 
 % Cached values are values at histories over the database: stale once the
 % database changes.
@@ -791,10 +977,11 @@ clear_cache :-
     ;   retractall(cached_val(_, _, _, _))
     ).
 
-store_effects([]).
-store_effects([E|Es]) :-
-    store_effect(E),
-    store_effects(Es).
+store_effects([], S, S).
+store_effects([E|Es], S0, S) :-
+    store_effect(E, S0),
+    S1 is S0 + 1,
+    store_effects(Es, S1, S).
 
 first_per_fluent([], []).
 first_per_fluent([F-V|Es], [F-V|Fs]) :-
@@ -806,24 +993,28 @@ same_fluent(F, F1-_) :-
 
 % A newer value for F replaces the stored values of F's instances; the
 % newest value comes first.
-store_effect(F-V) :-
+store_effect(F-V, S) :-
     ground(F),
     \+ db_general,
     !,
-    term_hash(F, K),
-    (   retract(db_gval(K, F, _))       % at most one value for a ground F
-    ->  true
-    ;   true
-    ),
-    asserta(db_gval(K, F, V)).
-store_effect(F-V) :-
+    store(values, T),
+    (   ground(V)
+    ->  trie_update(T, F, S-V)
+    ;   copy_term_nat(V, V1),           % as assert: no attributes
+        trie_update(T, F, S-V1)
+    ).
+store_effect(F-V, _) :-
     (   ground(F)
     ->  true
     ;   db_general
     ->  true
     ;   % From now on every value is in db_val/2, where the newest of the
         % values a fluent may take is found first.
-        forall(retract(db_gval(_, F0, V0)), assertz(db_val(F0, V0))),
+        store(values, T),
+        findall(S-(F0-V0), trie_gen(T, F0, S-V0), Pairs),
+        sort(1, @>=, Pairs, Newest),
+        forall(member(_-(F0-V0), Newest), assertz(db_val(F0, V0))),
+        new_store(values),
         assertz(db_general)
     ),
     copy_term(F, Candidate),
@@ -833,17 +1024,17 @@ store_effect(F-V) :-
            erase(Ref)),
     asserta(db_val(F, V)).
 
-remember(A) :-
+remember(A, S) :-
     (   A == stop_interrupts
     ->  set_flag(bat_last_stop, 1)
     ;   set_flag(bat_last_stop, 0)
     ),
-    (   A = e(S, O)
-    ->  retractall(db_sensed(S, _)),
-        assertz(db_sensed(S, O))
+    (   A = e(Sensing, O)
+    ->  retractall(db_sensed(Sensing, _)),
+        assertz(db_sensed(Sensing, O))
     ;   true
     ),
-    remember_executed(A).
+    remember_executed(A, S).
 
 %!  forget_executed(+A) is det.
 %
@@ -852,26 +1043,77 @@ remember(A) :-
 %   was rolled past before the program answered it: its system interrupt
 %   would fire again and again.
 forget_executed(A) :-
-    executed_key(A, Key),
-    forall(( clause(db_executed(Key, A0), true, Ref), A0 =@= A ),
-           erase(Ref)).
-
-% The rolled-past actions are kept once each, most recent first, so that
-% haveExecuted/1 finds them in the order a full history would.
-remember_executed(A) :-
-    ground(A),
-    !,
-    term_hash(A, Key),                  % executed_key/2 of a ground action
-    (   retract(db_executed(Key, A))    % ground: unifying is being a variant
+    ensure_initialized,
+    store(executed, T),
+    store_key(A, Key),
+    (   trie_delete(T, Key, _)          % the variant of A
     ->  true
     ;   true
-    ),
-    asserta(db_executed(Key, A)).
-remember_executed(A) :-
-    executed_key(A, Key),
-    (   clause(db_executed(Key, A0), true, Ref),
-        A0 =@= A
-    ->  erase(Ref)
+    ).
+
+% The rolled-past actions are kept once each (the `executed` store, a trie
+% keyed by the action, a variant of it for a non-ground one), with the
+% sequence number of their last execution, so that haveExecuted/1 finds
+% them in the order a full history would (rolled_executed/1).
+remember_executed(A, S) :-
+    store(executed, T),
+    (   ground(A)
+    ->  trie_update(T, A, S)
+    ;   store_key(A, Key),
+        trie_update(T, Key, S)
+    ).
+
+% A trie takes no attributed variable: a key loses them, as an asserted
+% clause does.
+store_key(A, Key) :-
+    (   ground(A)
+    ->  Key = A
+    ;   copy_term_nat(A, Key)
+    ).
+
+                 /*******************************
+                 *            STORES            *
+                 *******************************/
+
+% new_stores: empty stores for a new run. A store is a trie held in a
+% fact (store/2); a trie is destroyed when it is replaced, so that a long
+% run's old stores do not wait for garbage collection.
+new_stores :-
+    new_store(values),
+    new_store(executed).
+
+new_store(Name) :-
+    (   retract(store(Name, Old))
+    ->  trie_destroy(Old)
     ;   true
     ),
-    asserta(db_executed(Key, A)).
+    trie_new(T),
+    assertz(store(Name, T)).
+
+%   stores_state(-State) is det.
+%
+%   State is the content of the stores, as a term that text can hold (for
+%   the journal's snapshots: run_snapshot:state_term/3).
+stores_state(stores(Values, Executed)) :-
+    ensure_initialized,
+    store_list(values, Values),
+    store_list(executed, Executed).
+
+store_list(Name, List) :-
+    store(Name, T),
+    findall(K-V, trie_gen(T, K, V), List0),
+    msort(List0, List).
+
+%   restore_stores(+State) is det.
+%
+%   Put back the stores saved as State (stores_state/1), after
+%   initializeDB/0.
+restore_stores(stores(Values, Executed)) :-
+    ensure_initialized,
+    new_stores,
+    fill_store(values, Values),
+    fill_store(executed, Executed).
+
+fill_store(Name, List) :-
+    store(Name, T),
+    forall(member(K-V, List), trie_update(T, K, V)).
