@@ -49,7 +49,7 @@ database too, so rolling never changes what a program does.
 
 :- dynamic
     db_val/2,             % Fluent, Value: progressed value ('$unknown' if forgotten)
-    store/2,              % Name, Trie: the stores of rolled values and actions (new_stores/0)
+    store/2,              % Name, Trie: rolled values and actions, known fluents (new_stores/0)
     db_sensed/2,          % Action, Outcome: last outcome of a rolled sensing action
     cached_val/4,         % Fluent, Length, History, Value
     defined/1,            % Name/Arity of a domain predicate that exists
@@ -59,6 +59,7 @@ database too, so rolling never changes what a program does.
     any_fluent_key/0,     % some declaration has a variable head: test every term
     condition_form/3,     % Key, Condition, Form: how an atomic condition is evaluated
     domain_effect/4,      % made from the domain's effect axioms (effect_clauses/0)
+    single_effect/2,      % Name, Arity: an action with at most one effect (single_effects/0)
     warned_missing/1,     % a fluent found without a value (warned once)
     initialized/0.
 
@@ -469,7 +470,12 @@ fluent_value(F, V, H) :-
     ground(F),
     !,
     (   (   H == []                     % what value/3 gives, without the cache
-        ->  db_value(F, V0)
+        ->  (   \+ db_general,         % stored_value/2, inline
+                store(values, T),
+                trie_lookup(T, F, _-V1)
+            ->  V0 = V1
+            ;   db_value(F, V0)
+            )
         ;   value(F, V0, H)
         )
     ->  V0 \== '$unknown',
@@ -496,9 +502,37 @@ fluent(T) :-
     callable(T),
     functor(T, N, A),
     (   fluent_key(N, A, Kind)
-    ->  ( Kind == sure -> true ; \+ \+ declared_fluent(T) )
+    ->  ( Kind == sure -> true ; checked_fluent(T) )
     ;   any_fluent_key,
-        \+ \+ declared_fluent(T)
+        checked_fluent(T)
+    ).
+
+% A declaration with a body (prim_fluent(counter(I)) :- between(1, 10, I))
+% is asked once per ground term, the answer kept in the `fluents` store
+% until initializeDB/0, as the condition forms keep it (form/2); emptied
+% when it grows large, for terms made of ever new values.
+checked_fluent(T) :-
+    ground(T),
+    !,
+    store(fluents, S),
+    (   trie_lookup(S, T, Known)
+    ->  Known == true
+    ;   (   \+ \+ declared_fluent(T)
+        ->  Known = true
+        ;   Known = false
+        ),
+        remember_fluent(S, T, Known),
+        Known == true
+    ).
+checked_fluent(T) :-
+    \+ \+ declared_fluent(T).
+
+remember_fluent(S, T, Known) :-
+    flag(bat_fluents, N, N + 1),
+    (   N >= 50000
+    ->  set_flag(bat_fluents, 0),
+        new_store(fluents)
+    ;   trie_insert(S, T, Known)
     ).
 
 declared_fluent(T) :-
@@ -657,7 +691,8 @@ sensing_effect(F, V, F, V, _) :-        % assume/4
 effect_clauses :-
     retractall(domain_effect(_, _, _, _)),
     forall(( effect_clause(PI, Generic), defined(PI) ),
-           axiom_clauses(PI, Generic)).
+           axiom_clauses(PI, Generic)),
+    single_effects.
 
 effect_clause(causes_val/4,
               (domain_effect(A, F, V, H) :- user:causes_val(A, F, V, C), holds(C, H))).
@@ -667,6 +702,30 @@ effect_clause(causes_false/3,
               (domain_effect(A, F, false, H) :- user:causes_false(A, F, C), holds(C, H))).
 effect_clause(forget/2,
               (domain_effect(A, F, '$unknown', _) :- user:forget(A, F))).
+
+% single_effect(Name, Arity): a ground action Name/Arity has at most one
+% effect, from one compiled domain_effect/4 clause whose fluent is given
+% by the action: its first solution is all effects/2 would keep, and
+% progress/3 takes it without collecting. Not for the actions effect_any/4
+% treats itself.
+single_effects :-
+    retractall(single_effect(_, _)),
+    findall(N/A, ( clause(domain_effect(Act, _, _, _), _), nonvar(Act), functor(Act, N, A) ), NAs0),
+    sort(NAs0, NAs),
+    forall(( member(N/A, NAs), single_effect_action(N, A) ),
+           assertz(single_effect(N, A))).
+
+single_effect_action(N, A) :-
+    \+ memberchk(N/A, [e/2, sim/1, set/1, unset/1]),
+    functor(Act, N, A),
+    findall(Act-F-Body, clause(domain_effect(Act, F, _, _), Body), [Act0-F0-Body0]),
+    Body0 \= (_:causes_val(_, _, _, _), _),
+    Body0 \= (_:causes_true(_, _, _), _),
+    Body0 \= (_:causes_false(_, _, _), _),
+    Body0 \= _:forget(_, _),
+    term_variables(Act0, AVs),
+    term_variables(F0, FVs),
+    forall(member(V, FVs), ( member(AV, AVs), AV == V )).
 
 axiom_clauses(PI, Generic) :-
     (   facts_only(PI)
@@ -697,9 +756,10 @@ axiom_clause(forget/2, domain_effect(A, F, '$unknown', _)) :-
 % any instance of C the axiom's head may make at run time. Conjunctions
 % and `true` are unfolded; an atomic condition whose kind does not depend
 % on the instance (no fluent and no proc abbreviation has its name and
-% arity, no control construct) becomes its steps and the goal (as
-% goal_steps//2 would make them for the instance; a variable of C becomes
-% a dyn_step/3, which treats what it is bound to as goal_steps//2 would);
+% arity, no control construct) becomes its steps and the goal, as
+% goal_steps//2 makes them for an instance where each variable of C is
+% still unbound or bound to what cannot be a fluent (a number): Goal
+% tests that first (inline type tests), and calls holds/2 otherwise;
 % anything else is left to holds/2.
 compile_condition(C, H, holds(C, H)) :-
     var(C),
@@ -716,7 +776,13 @@ compile_condition(C, H, Goal) :-
     !,
     phrase(compiled_steps(C, C1, H), Steps),
     append(Steps, [user:C1], Goals),
-    list_conj(Goals, Goal).
+    list_conj(Goals, Compiled),
+    term_variables(C, Vars),
+    plain_tests(Vars, Tests),
+    (   Tests == true
+    ->  Goal = Compiled
+    ;   Goal = ( Tests -> Compiled ; holds(C, H) )
+    ).
 compile_condition(C, H, holds(C, H)).
 
 fixed_goal(C) :-
@@ -762,15 +828,20 @@ maybe_proc(C) :-
     ;   catch(\+ \+ clause(user:proc(C, _), _), _, true)
     ).
 
+plain_tests([], true).
+plain_tests([V], ( var(V) -> true ; \+ callable(V) )) :- !.
+plain_tests([V|Vs], (( var(V) -> true ; \+ callable(V) ), Tests)) :-
+    plain_tests(Vs, Tests).
+
 list_conj([G], G) :- !.
 list_conj([G|Gs], (G, C)) :-
     list_conj(Gs, C).
 
-% compiled_steps(+T, -T1, ?H)//: as goal_steps//2, the steps as goals.
-compiled_steps(T, V, H) -->
+% compiled_steps(+T, -T1, ?H)//: as goal_steps//2, the steps as goals; a
+% variable is left as it is (see compile_condition/3).
+compiled_steps(T, T, _) -->
     { var(T) },
-    !,
-    [dyn_step(T, V, H)].
+    !.
 compiled_steps(T, T, _) -->
     { \+ callable(T) },
     !.
@@ -805,15 +876,6 @@ value_step(T, V, H) :-
     (   fluent(T)
     ->  fluent_value(T, V, H)
     ;   V = T
-    ).
-
-dyn_step(T, V, H) :-
-    (   var(T)
-    ->  V = T
-    ;   \+ callable(T)
-    ->  V = T
-    ;   phrase(goal_steps(T, V), Steps),
-        run_steps(Steps, H)
     ).
 
                  /*******************************
@@ -947,8 +1009,17 @@ progress_all([A|As], S0, S) :-
 % stored.
 progress(A, S0, S) :-
     clear_cache,
-    effects(A, Effects),
-    store_effects(Effects, S0, S1),
+    (   ground(A),
+        functor(A, N, Arity),
+        single_effect(N, Arity)
+    ->  (   domain_effect(A, F, V, [])
+        ->  store_effect(F-V, S0),
+            S1 is S0 + 1
+        ;   S1 = S0
+        )
+    ;   effects(A, Effects),
+        store_effects(Effects, S0, S1)
+    ),
     remember(A, S1),
     S is S1 + 1.
 
@@ -1080,7 +1151,9 @@ store_key(A, Key) :-
 % run's old stores do not wait for garbage collection.
 new_stores :-
     new_store(values),
-    new_store(executed).
+    new_store(executed),
+    new_store(fluents),
+    set_flag(bat_fluents, 0).
 
 new_store(Name) :-
     (   retract(store(Name, Old))

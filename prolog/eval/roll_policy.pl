@@ -16,7 +16,7 @@ it is longer than M, and the last N actions stay in the history; `off`
 never rolls. The policy in force for a projector is the one set with
 set_policy/2, else the domain's roll_parameters/3, else the projector's
 own `default_roll_policy/1`. The cycle asks must_roll/can_roll at every
-step, so the limits are kept in flags, computed only when the policy may
+step, so the limits are kept in a fact, computed only when the policy may
 change (update_policy/1).
 */
 
@@ -24,6 +24,7 @@ change (update_policy/1).
 :- use_module(library(lists)).
 
 :- dynamic chosen/2.                  % Projector, Policy: set explicitly
+:- dynamic limits/4.                  % Projector, L, M, N: of the policy in force (-1: off)
 
 %!  set_policy(+Projector, +Policy) is det.
 %
@@ -79,26 +80,23 @@ update_policy(Projector) :-
     ->  true
     ;   L = -1, M = -1, N = -1
     ),
-    set_flag(roll_l(Projector), L),
-    set_flag(roll_m(Projector), M),
-    set_flag(roll_n(Projector), N).
-
-limit(Key, Limit) :-
-    get_flag(Key, Limit),
-    Limit >= 0.
+    retractall(limits(Projector, _, _, _)),
+    assertz(limits(Projector, L, M, N)).
 
 %!  must_roll(+Projector, +H) is semidet.
 %
 %   H is longer than the policy's M: the database must be rolled forward.
 must_roll(Projector, H) :-
-    limit(roll_m(Projector), M),
+    limits(Projector, _, M, _),
+    M >= 0,
     longer_than(H, M).
 
 %!  can_roll(+Projector, +H) is semidet.
 %
 %   H is longer than the policy's L: rolling is worth it in idle time.
 can_roll(Projector, H) :-
-    limit(roll_l(Projector), L),
+    limits(Projector, L, _, _),
+    L >= 0,
     longer_than(H, L).
 
 %!  kept_actions(+Projector, -N) is semidet.
@@ -106,7 +104,8 @@ can_roll(Projector, H) :-
 %   Rolling keeps the last N actions in the history; fails when rolling
 %   is off.
 kept_actions(Projector, N) :-
-    limit(roll_n(Projector), N).
+    limits(Projector, _, _, N),
+    N >= 0.
 
 %!  split_history(+N, +H, -Keep, -Old) is det.
 %
@@ -119,10 +118,10 @@ split_history(N, [A|H], [A|Keep], Old) :-
 
 %!  longer_than(+H, +N) is semidet.
 %
-%   List H has more than N elements (without measuring all of it).
-longer_than([_|H], N) :-
-    (   N =:= 0
-    ->  true
-    ;   N1 is N - 1,
-        longer_than(H, N1)
-    ).
+%   List H has more than N elements. The cycle asks at every step: the
+%   list is measured by '$skip_list'/3 (C, the length of the list part of
+%   H, a partial or cyclic list too), where walking it element by element
+%   in Prolog cost more than the rest of the step's projector calls.
+longer_than(H, N) :-
+    '$skip_list'(Length, H, _),
+    Length > N.
