@@ -35,6 +35,20 @@ test(bat_database_comes_back, [true(Values == [3, kitchen, true])]) :-
     ( eval(holding(box), [], true) -> B = true ; B = false ),
     Values = [C, P, B].
 
+% The bat keeps rolled values and executed actions in tries
+% (run_snapshot:state_term/3): they come back, the order of the executed
+% actions too, and actions rolled after the restore are newer.
+test(bat_stores_come_back, [true(Moves-Tick == [b, a, c]-true)]) :-
+    rolled([move(r1, a), move(r1, c), tick, move(r1, b), move(r1, a)]),
+    snapshot_text(p, [], ok(Text)),
+    initializeDB,
+    \+ eval(haveExecuted(tick), [], true),
+    restore_snapshot(Text, _, _),
+    roll_db([move(r1, b)], []),
+    findall(P, eval(haveExecuted(move(r1, P)), [], true), Moves),
+    ( eval(haveExecuted(tick), [], true) -> Tick = true ; Tick = false ),
+    eval(pos(r1) = b, [], true).
+
 test(rolled_count_comes_back, [true(Position == 5)]) :-
     rolled([tick, tick, tick, tick, tick]),
     snapshot_text(p, [], ok(Text)),

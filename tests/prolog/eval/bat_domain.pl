@@ -16,6 +16,7 @@ fun_fluent(pos(R)) :- robot(R).
 fun_fluent(favourite).
 fun_fluent(temp).
 fun_fluent(mood).
+fun_fluent(copied).
 rel_fluent(holding(O)) :- obj(O).
 rel_fluent(light_on).
 
@@ -28,6 +29,7 @@ prim_action(sense_pos(R)) :- robot(R).
 prim_action(check_light).
 prim_action(blur(R)) :- robot(R).
 prim_action(heat).
+prim_action(copy(_)).
 
 poss(_, true).
 
@@ -35,6 +37,9 @@ causes_val(tick, count, V, V is count + 1).
 causes_val(move(R, P), pos(R), P, true).
 causes_val(reset_all, pos(_), base, true).
 causes_val(heat, temp, T, T is temp + 1).
+% The action's argument may itself be a fluent (copy(favourite)): the
+% condition's form depends on what X is bound to.
+causes_val(copy(X), copied, V, V = X).
 causes_true(pick(O), holding(O), true).
 causes_false(drop(O), holding(O), true).
 
@@ -50,6 +55,7 @@ initially(count, 0).
 initially(pos(R), base) :- robot(R).
 initially(favourite, r2).
 initially(temp, 20).
+initially(copied, none).
 initially(holding(_), false).
 initially(light_on, false).
 

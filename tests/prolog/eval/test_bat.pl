@@ -192,28 +192,68 @@ test(equivalence_incremental, [true(S1 == S2)]) :-
 test(equivalence_default, [true(S1 == S2)]) :-
     random_run(off, S1),
     random_run(default, S2).
+% Without the general effect reset_all: every value stays in the values
+% store (a trie) for the whole run.
+test(equivalence_store, [true(S1 == S2)]) :-
+    random_run(off, no_reset, S1),
+    random_run(roll(1, 2, 1), no_reset, S2).
+test(equivalence_store_default, [true(S1 == S2)]) :-
+    random_run(off, no_reset, S1),
+    random_run(default, no_reset, S2).
+% A compiled effect condition (V = X) whose variable is bound to a fluent
+% at run time is evaluated as holds/2 would: copy(favourite) sets copied to
+% the value of favourite.
+test(compiled_condition_fluent_argument, [true(V1-V2-V3 == r2-r2-7)]) :-
+    set_roll_policy(off), initializeDB,
+    eval(V1 = copied, [copy(favourite)], true),
+    set_roll_policy(roll(0, 0, 0)), initializeDB,
+    roll_db([copy(favourite)], H), eval(V2 = copied, H, true),
+    roll_db([copy(7)], H2), eval(V3 = copied, H2, true).
+test(compiled_effects_single) :-
+    initializeDB, bat:single_effect(tick, 0), bat:single_effect(move, 2),
+    \+ bat:single_effect(reset_all, 0).
+test(forget_executed_after_roll) :-
+    set_roll_policy(roll(0, 0, 0)), initializeDB, roll_db([move(r1, x), tick], H),
+    forget_executed(tick), \+ eval(haveExecuted(tick), H, true),
+    eval(haveExecuted(move(r1, x)), H, true).
+% A non-ground fluent instance at the database: the most recently set one
+% comes first, as regression over the whole history finds it.
+test(nonground_newest_after_roll, [true(R1 == R2)]) :-
+    H = [move(r2, lab), move(r1, hall)],
+    set_roll_policy(off), initializeDB, once(bat:value(pos(R1), _, H)),
+    set_roll_policy(roll(0, 0, 0)), initializeDB, roll_db(H, H1), once(bat:value(pos(R2), _, H1)).
 
 :- end_tests(progression).
 
 random_run(Policy, Snapshots) :-
+    random_run(Policy, all, Snapshots).
+
+random_run(Policy, Actions, Snapshots) :-
     set_roll_policy(Policy),
     initializeDB,
     set_random(seed(42)),
     numlist(1, 150, Steps),
-    foldl(random_step, Steps, []-[], _-Rev),
+    foldl(random_step(Actions), Steps, []-[], _-Rev),
     reverse(Rev, Snapshots).
 
-random_step(_, H0-Acc, H-[Snap|Acc]) :-
+random_step(Actions, _, H0-Acc, H-[Snap|Acc]) :-
     (   must_roll(H0) -> roll_db(H0, H1) ; H1 = H0 ),
-    random_action(A),
+    random_action(Actions, A),
     outcome(A, [A|H1], H),
     debug_snapshot(H, Snap0),
     findall(E, ( member(X, [tick, move(r1, x), heat, e(check_light, yes)]), eval(haveExecuted(X), H, true), E = X ), Ex),
-    Snap = Snap0-Ex.
+    findall(M, eval(haveExecuted(M), H, true), Ms0),
+    list_to_set(Ms0, Ms),             % every action, most recent first
+    Snap = Snap0-Ex-Ms.
 
-random_action(A) :-
+random_action(all, A) :-
     random_member(A, [tick, move(r1, hall), move(r2, kitchen), reset_all, pick(box), drop(box),
-                      pick(ball), heat, blur(r1), sense_pos(r1), check_light, stop_interrupts]).
+                      pick(ball), heat, blur(r1), sense_pos(r1), check_light, stop_interrupts,
+                      copy(favourite)]).
+random_action(no_reset, A) :-
+    random_member(A, [tick, move(r1, hall), move(r2, kitchen), move(r1, lab), pick(box), drop(box),
+                      pick(ball), heat, blur(r1), sense_pos(r1), check_light, stop_interrupts,
+                      copy(favourite), copy(3)]).
 
 outcome(sense_pos(R), H0, H) :- !, random_member(P, [hall, lab]), handle_sensing(sense_pos(R), H0, P, H).
 outcome(check_light, H0, H) :- !, random_member(O, [yes, no]), handle_sensing(check_light, H0, O, H).
