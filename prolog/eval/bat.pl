@@ -866,14 +866,17 @@ compiled_term_step(T, V, H) -->
         ->  [fluent_value(T, V, H)]
         ;   { V = T }
         )
+    ;   { functor(T, N, A), fluent_key(N, A, sure) }
+    ->  [fluent_value(T, V, H)]       % fluent(T) whatever T's arguments
     ;   { may_be_fluent(T) }
-    ->  [value_step(T, V, H)]
+    ->  [checked_value_step(T, V, H)]
     ;   { V = T }
     ).
 
-% The steps of a compiled condition (run_steps/2's, one by one).
-value_step(T, V, H) :-
-    (   fluent(T)
+% A step of a compiled condition: run_steps/2's value(T, V) where fluent(T)
+% comes down to checked_fluent(T).
+checked_value_step(T, V, H) :-
+    (   checked_fluent(T)
     ->  fluent_value(T, V, H)
     ;   V = T
     ).
