@@ -59,7 +59,7 @@ database too, so rolling never changes what a program does.
     any_fluent_key/0,     % some declaration has a variable head: test every term
     condition_form/3,     % Key, Condition, Form: how an atomic condition is evaluated
     domain_effect/4,      % made from the domain's effect axioms (effect_clauses/0)
-    single_effect/2,      % Name, Arity: an action with at most one effect (single_effects/0)
+    single_effect/1,      % Action: an action with at most one effect (single_effects/0)
     warned_missing/1,     % a fluent found without a value (warned once)
     initialized/0.
 
@@ -703,17 +703,17 @@ effect_clause(causes_false/3,
 effect_clause(forget/2,
               (domain_effect(A, F, '$unknown', _) :- user:forget(A, F))).
 
-% single_effect(Name, Arity): a ground action Name/Arity has at most one
+% single_effect(Action): a ground action Name/Arity has at most one
 % effect, from one compiled domain_effect/4 clause whose fluent is given
 % by the action: its first solution is all effects/2 would keep, and
 % progress/3 takes it without collecting. Not for the actions effect_any/4
 % treats itself.
 single_effects :-
-    retractall(single_effect(_, _)),
+    retractall(single_effect(_)),
     findall(N/A, ( clause(domain_effect(Act, _, _, _), _), nonvar(Act), functor(Act, N, A) ), NAs0),
     sort(NAs0, NAs),
     forall(( member(N/A, NAs), single_effect_action(N, A) ),
-           assertz(single_effect(N, A))).
+           ( functor(Act, N, A), assertz(single_effect(Act)) )).
 
 single_effect_action(N, A) :-
     \+ memberchk(N/A, [e/2, sim/1, set/1, unset/1]),
@@ -993,7 +993,11 @@ roll_db(H, H1) :-
     ->  split_history(N, H, H1, Old),
         reverse(Old, Chrono),
         get_flag(bat_seq, S0),
-        progress_all(Chrono, S0, S),
+        (   no_cache
+        ->  Cache = none
+        ;   Cache = cache
+        ),
+        progress_all(Chrono, Cache, S0, S),
         set_flag(bat_seq, S),
         clear_cache
     ;   H1 = H
@@ -1002,21 +1006,28 @@ roll_db(H, H1) :-
 % S0 and S number the changes to the stores (the sequence numbers of
 % store_effect/2 and remember_executed/2), counted here rather than in a
 % flag: a flag update costs more than a store update.
-progress_all([], S, S).
-progress_all([A|As], S0, S) :-
-    progress(A, S0, S1),
-    progress_all(As, S1, S).
+progress_all([], _, S, S).
+progress_all([A|As], Cache, S0, S) :-
+    progress(A, Cache, S0, S1),
+    progress_all(As, Cache, S1, S).
 
-% progress(+A, +S0, -S): apply A to the database; each effect is computed
-% in the database the previous actions produced, all before any is
-% stored.
-progress(A, S0, S) :-
-    clear_cache,
+% progress(+A, +Cache, +S0, -S): apply A to the database; each effect is
+% computed in the database the previous actions produced, all before any
+% is stored. Cache is `cache` when cached values must be cleared.
+progress(A, Cache, S0, S) :-
+    (   Cache == cache
+    ->  clear_cache
+    ;   true
+    ),
     (   ground(A),
-        functor(A, N, Arity),
-        single_effect(N, Arity)
+        single_effect(A)
     ->  (   domain_effect(A, F, V, [])
-        ->  store_effect(F-V, S0),
+        ->  (   \+ db_general,             % store_effect/2, inline: F is ground
+                ground(V)
+            ->  store(values, T),
+                trie_update(T, F, S0-V)
+            ;   store_effect(F-V, S0)
+            ),
             S1 is S0 + 1
         ;   S1 = S0
         )
@@ -1108,7 +1119,11 @@ remember(A, S) :-
         assertz(db_sensed(Sensing, O))
     ;   true
     ),
-    remember_executed(A, S).
+    (   ground(A)                       % remember_executed/2, inline
+    ->  store(executed, T),
+        trie_update(T, A, S)
+    ;   remember_executed(A, S)
+    ).
 
 %!  forget_executed(+A) is det.
 %

@@ -210,8 +210,8 @@ test(compiled_condition_fluent_argument, [true(V1-V2-V3 == r2-r2-7)]) :-
     roll_db([copy(favourite)], H), eval(V2 = copied, H, true),
     roll_db([copy(7)], H2), eval(V3 = copied, H2, true).
 test(compiled_effects_single) :-
-    initializeDB, bat:single_effect(tick, 0), bat:single_effect(move, 2),
-    \+ bat:single_effect(reset_all, 0).
+    initializeDB, bat:single_effect(tick), bat:single_effect(move(_, _)),
+    \+ bat:single_effect(reset_all).
 test(forget_executed_after_roll) :-
     set_roll_policy(roll(0, 0, 0)), initializeDB, roll_db([move(r1, x), tick], H),
     forget_executed(tick), \+ eval(haveExecuted(tick), H, true),
