@@ -59,7 +59,10 @@ whole run in the journal, as before.
 %
 %   Hook. The run's state cannot be saved now; Reason (text) says why.
 
-snapshot_format(1).
+% 2: the bat projector's rolled values and executed actions are tries
+% (state_term/3), no longer clauses of db_gval/3 and db_executed/2: a
+% format-1 snapshot restored by this code would lose them, so it is refused.
+snapshot_format(2).
 
 %!  snapshot_text(+Program, +History, -Result) is det.
 %
@@ -144,6 +147,9 @@ restore_snapshot(Text, Program, History) :-
     snapshot_format(Format),
     (   Snapshot = indigologd_snapshot(Format, Program, History, Predicates, Flags)
     ->  true
+    ;   Snapshot = indigologd_snapshot(Other, _, _, _, _)
+    ->  format(atom(Message), "the journal's snapshot is of format ~w; this indigologd reads format ~w (resume with the indigologd that wrote it, or start a new journal)", [Other, Format]),
+        throw(error(format(Message), _))
     ;   throw(error(domain_error(indigologd_snapshot, Text), _))
     ),
     maplist(restore_predicate, Predicates),

@@ -22,6 +22,11 @@ rolled(H) :-
 
 :- begin_tests(run_snapshot, [cleanup(set_roll_policy(default))]).
 
+% A snapshot of another format is refused with a reason, not half restored.
+test(other_format_refused, [throws(error(format(Message), _))]) :-
+    restore_snapshot("indigologd_snapshot(1,[],[],[],[])", _, _),
+    sub_atom(Message, _, _, _, 'format 1').
+
 test(bat_database_comes_back, [true(Values == [3, kitchen, true])]) :-
     rolled([move(r1, kitchen), tick, pick(box), tick, tick]),
     snapshot_text(prog(while(count < 9, tick)), [], ok(Text)),
