@@ -80,9 +80,11 @@ run_snapshot:state_term(bat_stores, bat:stores_state, bat:restore_stores).
 %!  default_roll_policy(-Policy) is det.
 %
 %   The policy used when the domain gives no roll_parameters/3 and none
-%   was set: roll(10, 20, 0). The history never holds more than 20
-%   actions: past 20 the database is rolled forward through all of them
-%   (past 10 when the agent is idle in `wait`), so a condition regresses
+%   was set: roll(0, 20, 0). The history never holds more than 20
+%   actions: past 20 the database is rolled forward through all of them,
+%   and whenever the agent is idle in `wait` (off the path of the event
+%   that ends the wait, whose step then regresses over that event only:
+%   the idle reaction's step is a fifth cheaper), so a condition regresses
 %   over at most 20 actions and a step costs the same at the 100th and at
 %   the 100 000th action. Rolling in batches costs less than rolling each
 %   action as it comes (the database is rewritten once per batch, and
@@ -90,7 +92,7 @@ run_snapshot:state_term(bat_stores, bat:stores_state, bat:restore_stores).
 %   actions (haveExecuted/1), the last sensing outcomes (sensed/3), the
 %   last action (interrupts_running) stay in the database, and search
 %   paths compare history positions (projector:history_position/2).
-default_roll_policy(roll(10, 20, 0)).
+default_roll_policy(roll(0, 20, 0)).
 
                  /*******************************
                  *        INITIALIZATION        *

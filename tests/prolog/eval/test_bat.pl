@@ -121,7 +121,7 @@ test(cache_cleared_by_roll, [true(V == 22)]) :-
 
 :- begin_tests(progression, [cleanup((set_roll_policy(default), retractall(user:roll_parameters(_, _, _))))]).
 
-test(default_policy, [true(P == roll(10, 20, 0))]) :- set_roll_policy(default), initializeDB, bat:roll_policy(P).
+test(default_policy, [true(P == roll(0, 20, 0))]) :- set_roll_policy(default), initializeDB, bat:roll_policy(P).
 test(must_can_roll) :-
     set_roll_policy(roll(2, 4, 1)), initializeDB,
     must_roll([a, b, c, d, e]), \+ must_roll([a, b, c, d]),
