@@ -151,7 +151,10 @@ bool Cycle::iterate(RunStatus& status) {
     // Keeps its bindings: program_ and history_ end up pointing into it.
     Frame frame;
     frame.keep();
-    roll_forward(must_roll_);
+    if (!roll_forward(must_roll_)) {
+        status = RunStatus::halted;
+        return false;
+    }
     compact_journal();  // here the history is short, and no event is half-taken
     absorb_exogenous_events();
     if (halt_requested_) {
@@ -190,13 +193,34 @@ bool Cycle::iterate(RunStatus& status) {
     return false;
 }
 
-void Cycle::roll_forward(const prolog::Predicate& condition) {
-    if (!call_with(condition, history_)) return;
+bool Cycle::roll_forward(const prolog::Predicate& condition) {
+    if (!call_with(condition, history_)) return true;
     term_t args = PL_new_term_refs(2);
     prolog::put(args, history_);
-    if (!roll_db_.call(args)) throw PrologError("the projector's roll_db/2 failed");
+    // A stop request (SIGTERM) may abort a roll: through a large batch of
+    // events a roll can take minutes (an effect that appends to a list is
+    // linear in it). An event may not: it would leave the database half
+    // rolled for the steps that follow. The run ends after an aborted
+    // roll, and nothing evaluates the database again (no step, no snapshot).
+    bool rolled = false;
+    queue_.begin_stoppable(interrupt_);
+    if (stop_requested()) {  // asked before the roll could be aborted: not begun
+        queue_.end_stoppable(interrupt_);
+        return false;
+    }
+    try {
+        rolled = roll_db_.call(args);
+        queue_.end_stoppable(interrupt_);
+    } catch (const PrologError& error) {
+        queue_.end_stoppable(interrupt_);
+        if (!error.interrupted()) throw;
+        log::info("cycle") << "stop requested while rolling the database forward: the roll is abandoned";
+        return false;
+    }
+    if (!rolled) throw PrologError("the projector's roll_db/2 failed");
     prolog::put(history_, args + 1);
     log::debug("cycle") << "rolled the database forward";
+    return true;
 }
 
 bool Cycle::absorb_exogenous_events() {
@@ -729,7 +753,7 @@ void Cycle::record_interrupt(const em::ExogEvent& cause, const std::string& text
 
 void Cycle::wait_for_exogenous_event() {
     // Idle time: a good moment for an optional roll forward.
-    roll_forward(can_roll_);
+    if (!roll_forward(can_roll_)) return;  // stopped: the next iterate ends the run
     // Replayed: the journal has what ended the wait (nothing, when it
     // ended without an event: a halt, a stop).
     if (journal_ && journal_->replaying()) {

@@ -72,7 +72,8 @@ private:
     enum class StepKind { final, trans, failed, interrupted };
 
     bool iterate(RunStatus& status);
-    void roll_forward(const prolog::Predicate& condition);
+    // False when a stop request aborted the roll (the run is to end).
+    bool roll_forward(const prolog::Predicate& condition);
     // Pending events into the history (a debug request is served instead);
     // true when something entered the history.
     bool absorb_exogenous_events();

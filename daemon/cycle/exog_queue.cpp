@@ -86,6 +86,18 @@ void ExogQueue::end_step(prolog::StepInterrupt& interrupt) {
     running_step_ = nullptr;
 }
 
+void ExogQueue::begin_stoppable(prolog::StepInterrupt& interrupt) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    interrupt.begin_step();
+    stoppable_ = &interrupt;
+}
+
+void ExogQueue::end_stoppable(prolog::StepInterrupt& interrupt) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    interrupt.end_step();
+    stoppable_ = nullptr;
+}
+
 void ExogQueue::wait_for_event(const std::function<bool()>& stop) {
     std::unique_lock<std::mutex> lock(mutex_);
     changed_.wait(lock, [&] { return !events_.empty() || stop(); });
@@ -99,6 +111,7 @@ void ExogQueue::wait_while(const std::function<bool()>& hold) {
 void ExogQueue::notify(bool abort_step) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (abort_step && running_step_) running_step_->raise();
+    if (abort_step && stoppable_) stoppable_->raise();
     changed_.notify_all();
 }
 

@@ -41,6 +41,11 @@ public:
     // event can slip in between "nothing pending" and "step running".
     bool begin_step(prolog::StepInterrupt& interrupt);
     void end_step(prolog::StepInterrupt& interrupt);
+    // A computation only a stop request may abort (a roll forward, which
+    // an event must not cut in half): notify(true) raises `interrupt`,
+    // push() does not.
+    void begin_stoppable(prolog::StepInterrupt& interrupt);
+    void end_stoppable(prolog::StepInterrupt& interrupt);
 
     // Blocks until an event is pending or `stop()` is true (re-checked on notify()).
     void wait_for_event(const std::function<bool()>& stop);
@@ -56,6 +61,7 @@ private:
     std::condition_variable changed_;
     std::deque<em::ExogEvent> events_;
     prolog::StepInterrupt* running_step_ = nullptr;
+    prolog::StepInterrupt* stoppable_ = nullptr;
     int requests_ = 0;  // requests among events_
     bool closed_ = false;
 };
