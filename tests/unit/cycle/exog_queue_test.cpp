@@ -45,7 +45,51 @@ bool spin_step_interrupted(cycle::ExogQueue& queue, prolog::StepInterrupt& inter
     return interrupted;
 }
 
+// Runs spin(Seconds) in the queue's stop-only region (a roll forward);
+// true when it was interrupted.
+bool spin_stoppable_interrupted(cycle::ExogQueue& queue, prolog::StepInterrupt& interrupt,
+                                const std::string& seconds) {
+    queue.begin_stoppable(interrupt);
+    bool interrupted = false;
+    try {
+        prolog::Frame frame;
+        static const prolog::Predicate call("user", "call", 1);
+        term_t goal = PL_new_term_ref();
+        prolog::parse_term("spin(" + seconds + ")", goal);
+        call.call(goal);
+    } catch (const prolog::PrologError& error) {
+        interrupted = error.interrupted();
+    }
+    queue.end_stoppable(interrupt);
+    return interrupted;
+}
+
 }  // namespace
+
+TEST(ExogQueue, AnEventDoesNotAbortAStoppableComputation) {
+    cycle::ExogQueue queue;
+    prolog::StepInterrupt interrupt;
+    std::thread port([&] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        queue.push(event("e1"));
+    });
+    EXPECT_FALSE(spin_stoppable_interrupted(queue, interrupt, "0.3"));  // ran to its end
+    port.join();
+    EXPECT_EQ(queue.take_all().size(), 1u);  // and the event is kept
+}
+
+TEST(ExogQueue, AStopAbortsAStoppableComputation) {
+    cycle::ExogQueue queue;
+    prolog::StepInterrupt interrupt;
+    std::thread stopper([&] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        queue.notify(true);
+    });
+    auto started = Clock::now();
+    EXPECT_TRUE(spin_stoppable_interrupted(queue, interrupt, "20"));
+    EXPECT_LT(Clock::now() - started, std::chrono::seconds(10));
+    stopper.join();
+}
 
 TEST(ExogQueue, KeepsArrivalOrder) {
     cycle::ExogQueue queue;
