@@ -30,16 +30,21 @@ final_c(conc(E1, E2), H) :-
     final(E2, H).
 
 % pconc: E2 moves only when E1 has no step.
-% An interrupt with a ground condition that does not hold cannot move:
-% skipped at once (the five system interrupts of every
-% prioritized_interrupts/1 step, which nearly always find nothing).
+% An interrupt with a ground condition is decided here with one test of
+% the condition (the five system interrupts of every
+% prioritized_interrupts/1 step, which nearly always find it false): false,
+% it cannot move and is passed over at once; true, it makes its step
+% (ground_interrupt_step/5) without the condition being tested again.
 trans_c(pconc(E1, E2), H, E, H1) :-
-    E1 = interrupt(C, _),
+    E1 = interrupt(C, Body),
     ground(C),
-    \+ holds(C, H),
     !,
-    trans(E2, H, E3, H1),
-    pair(pconc, E1, E3, E).
+    (   once(holds(C, H)),
+        ground_interrupt_step(C, Body, H, E3, H1)
+    *-> pair(pconc, E3, E2, E)
+    ;   trans(E2, H, E3, H1),
+        pair(pconc, E1, E3, E)
+    ).
 trans_c(pconc(E1, E2), H, E, H1) :-
     (   trans(E1, H, E3, H1)
     *-> pair(pconc, E3, E2, E)
@@ -107,6 +112,10 @@ trans_c(interrupt(C, E), H, Rest, H1) :-
     !,
     holds(C, H),
     !,
+    ground_interrupt_step(C, E, H, Rest, H1).
+
+% The step of interrupt(C, E) once its ground condition C holds.
+ground_interrupt_step(C, E, H, Rest, H1) :-
     test(interrupts_running, H),
     trans(E, H, E1, H1),
     seq_rest(E1, [while(interrupts_running, if(C, E, ?(false)))], Rest).

@@ -28,29 +28,8 @@ em::ExogEvent event(const std::string& text) {
     return e;
 }
 
-// Runs spin(20) (cycle_domain.pl) as a step; true when it was interrupted.
-bool spin_step_interrupted(cycle::ExogQueue& queue, prolog::StepInterrupt& interrupt) {
-    if (!queue.begin_step(interrupt)) return false;
-    bool interrupted = false;
-    try {
-        prolog::Frame frame;
-        static const prolog::Predicate call("user", "call", 1);
-        term_t goal = PL_new_term_ref();
-        prolog::parse_term("spin(20)", goal);
-        call.call(goal);
-    } catch (const prolog::PrologError& error) {
-        interrupted = error.interrupted();
-    }
-    queue.end_step(interrupt);
-    return interrupted;
-}
-
-// Runs spin(Seconds) in the queue's stop-only region (a roll forward);
-// true when it was interrupted.
-bool spin_stoppable_interrupted(cycle::ExogQueue& queue, prolog::StepInterrupt& interrupt,
-                                const std::string& seconds) {
-    queue.begin_stoppable(interrupt);
-    bool interrupted = false;
+// Runs spin(Seconds) (cycle_domain.pl); true when it was interrupted.
+bool spin_interrupted(const std::string& seconds) {
     try {
         prolog::Frame frame;
         static const prolog::Predicate call("user", "call", 1);
@@ -58,8 +37,24 @@ bool spin_stoppable_interrupted(cycle::ExogQueue& queue, prolog::StepInterrupt& 
         prolog::parse_term("spin(" + seconds + ")", goal);
         call.call(goal);
     } catch (const prolog::PrologError& error) {
-        interrupted = error.interrupted();
+        return error.interrupted();
     }
+    return false;
+}
+
+// spin(20) as a step; true when it was interrupted.
+bool spin_step_interrupted(cycle::ExogQueue& queue, prolog::StepInterrupt& interrupt) {
+    if (!queue.begin_step(interrupt)) return false;
+    const bool interrupted = spin_interrupted("20");
+    queue.end_step(interrupt);
+    return interrupted;
+}
+
+// spin(Seconds) in the queue's stop-only region (a roll forward).
+bool spin_stoppable_interrupted(cycle::ExogQueue& queue, prolog::StepInterrupt& interrupt,
+                                const std::string& seconds) {
+    queue.begin_stoppable(interrupt);
+    const bool interrupted = spin_interrupted(seconds);
     queue.end_stoppable(interrupt);
     return interrupted;
 }
