@@ -59,15 +59,20 @@ bool spin_stoppable_interrupted(cycle::ExogQueue& queue, prolog::StepInterrupt& 
     return interrupted;
 }
 
+// A port thread that pushes `text` after `delay`.
+std::thread push_later(cycle::ExogQueue& queue, std::chrono::milliseconds delay, const std::string& text) {
+    return std::thread([&queue, delay, text] {
+        std::this_thread::sleep_for(delay);
+        queue.push(event(text));
+    });
+}
+
 }  // namespace
 
 TEST(ExogQueue, AnEventDoesNotAbortAStoppableComputation) {
     cycle::ExogQueue queue;
     prolog::StepInterrupt interrupt;
-    std::thread port([&] {
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-        queue.push(event("e1"));
-    });
+    std::thread port = push_later(queue, std::chrono::milliseconds(20), "e1");
     EXPECT_FALSE(spin_stoppable_interrupted(queue, interrupt, "0.3"));  // ran to its end
     port.join();
     EXPECT_EQ(queue.take_all().size(), 1u);  // and the event is kept
@@ -98,10 +103,7 @@ TEST(ExogQueue, KeepsArrivalOrder) {
 TEST(ExogQueue, PushAbortsTheRunningStep) {
     cycle::ExogQueue queue;
     prolog::StepInterrupt interrupt;
-    std::thread port([&] {
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));
-        queue.push(event("e1"));
-    });
+    std::thread port = push_later(queue, std::chrono::milliseconds(50), "e1");
     auto started = Clock::now();
     EXPECT_TRUE(spin_step_interrupted(queue, interrupt));
     EXPECT_LT(Clock::now() - started, std::chrono::seconds(10));
