@@ -733,6 +733,11 @@ void Cycle::note_interrupt() {
     interrupted_at_ = std::chrono::steady_clock::now();
     interrupt_to_record_ = true;
     log::debug("cycle") << "step interrupted";
+    if (interrupt_.resent() != interrupts_resent_) {
+        interrupts_resent_ = interrupt_.resent();
+        log::warn("cycle") << "the step left on its interrupt only when it was sent again (Prolog code had "
+                              "swallowed it); " << interrupts_resent_ << " sent again so far";
+    }
 }
 
 void Cycle::record_interrupt(const em::ExogEvent& cause, const std::string& text) {

@@ -120,6 +120,7 @@ private:
     trace::TraceWriter& trace_;
     ExogQueue& queue_;
     prolog::StepInterrupt interrupt_;
+    std::uint64_t interrupts_resent_ = 0;  // interrupt_.resent() when last logged
     CycleOptions options_;
     std::function<void()> on_finished_;
     InspectorFeed* feed_ = nullptr;

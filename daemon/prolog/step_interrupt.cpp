@@ -2,6 +2,8 @@
 
 #include <SWI-Prolog.h>
 
+#include <algorithm>
+
 #include "prolog/prolog_error.hpp"
 
 namespace indigologd::prolog {
@@ -18,9 +20,16 @@ StepInterrupt::StepInterrupt() : thread_id_(PL_thread_self()) {
     signal_ = PL_sigaction(0, &action, nullptr);  // 0: allocate a free Prolog signal
     if (signal_ <= 0) throw PrologError("cannot install the step interrupt handler");
     g_instance = this;
+    resender_ = std::thread([this] { resend_while_running(); });
 }
 
 StepInterrupt::~StepInterrupt() {
+    {
+        std::lock_guard<std::mutex> lock(resend_mutex_);
+        resend_stop_ = true;
+    }
+    resend_wanted_.notify_one();
+    resender_.join();
     g_instance = nullptr;
     pl_sigaction_t ignore{};
     ignore.sa_flags = PLSIG_IGNORE;
@@ -39,7 +48,33 @@ bool StepInterrupt::raise() {
     std::uint64_t current = generation_.load();
     // One signal per step is enough: the first one aborts it.
     if (raised_generation_.exchange(current) == current) return false;
-    return PL_thread_raise(thread_id_, signal_) != 0;
+    if (!PL_thread_raise(thread_id_, signal_)) return false;
+    {
+        std::lock_guard<std::mutex> lock(resend_mutex_);
+        resend_generation_ = current;
+    }
+    resend_wanted_.notify_one();
+    return true;
+}
+
+void StepInterrupt::resend_while_running() {
+    std::unique_lock<std::mutex> lock(resend_mutex_);
+    for (;;) {
+        resend_wanted_.wait(lock, [&] { return resend_stop_ || resend_generation_ != 0; });
+        if (resend_stop_) return;
+        const std::uint64_t watched = resend_generation_;
+        std::chrono::milliseconds delay = kFirstResend;
+        for (;;) {
+            // A newer raise (another step) or the end of the process ends this watch.
+            if (resend_wanted_.wait_for(lock, delay, [&] { return resend_stop_ || resend_generation_ != watched; }))
+                break;
+            if (!active_ || generation_.load() != watched) break;  // the step ended: delivered
+            PL_thread_raise(thread_id_, signal_);
+            ++resent_;
+            delay = std::min(delay * 2, kLongestResend);
+        }
+        if (resend_generation_ == watched) resend_generation_ = 0;
+    }
 }
 
 void StepInterrupt::on_signal(int) {

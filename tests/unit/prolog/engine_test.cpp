@@ -189,6 +189,42 @@ TEST(StepInterrupt, InterruptsBlockingSleep) {
     EXPECT_TRUE(interrupted_after_50ms("sleep(30)"));
 }
 
+namespace {
+
+// A foreign predicate that handles the pending signals, as some of
+// SWI-Prolog's own do, and succeeds although the handler raised: SWI then
+// clears the exception with a warning, and the step's interrupt is lost.
+foreign_t swallow_one_interrupt() {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    while (PL_handle_signals() >= 0 && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::microseconds(100));
+    return TRUE;
+}
+
+}  // namespace
+
+TEST(StepInterrupt, ALostInterruptIsSentAgain) {
+    auto& interrupt = step_interrupt();
+    PL_register_foreign("swallow_one_interrupt", 0, reinterpret_cast<pl_function_t>(swallow_one_interrupt), 0);
+    const auto resent_before = interrupt.resent();
+    // The first signal is swallowed; the spin would run its 5 s through
+    // unless the signal came again.
+    EXPECT_TRUE(interrupted_after_50ms("swallow_one_interrupt, spin_seconds(5)"));
+    EXPECT_GE(interrupt.resent(), resent_before + 1);
+    EXPECT_TRUE(call_text("fixture_fact(1)"));
+}
+
+TEST(StepInterrupt, ADeliveredInterruptIsNotSentAgain) {
+    auto& interrupt = step_interrupt();
+    const auto resent_before = interrupt.resent();
+    EXPECT_TRUE(interrupted_after_50ms("spin_forever"));
+    // Past the first re-send's time: the step it was raised for is over.
+    interrupt.begin_step();
+    EXPECT_NO_THROW(EXPECT_TRUE(call_text("spin_seconds(0.2)")));
+    interrupt.end_step();
+    EXPECT_EQ(interrupt.resent(), resent_before);
+}
+
 TEST(StepInterrupt, NoStepNoSignal) {
     auto& interrupt = step_interrupt();
     EXPECT_FALSE(interrupt.raise());
