@@ -13,6 +13,7 @@ that line leaves the daemon without legacy support and nothing else
 changed.
 */
 
+:- use_module(library(filesex), [directory_file_path/3]).
 :- use_module(loader, []).
 :- use_module(entry, []).
 :- use_module(devices, []).
@@ -25,7 +26,9 @@ changed.
 % a saved state does not (SWI-Prolog 9.0.4: "No permission to redefine
 % imported_procedure"). So the build's saved state (daemon/prolog/
 % save_state.pl) is made without them, and a start from it makes them
-% then, as a start from the sources does here.
+% then, as a start from the sources does here. The state holds the two
+% libraries compiled, imported nowhere (compile_libraries/0): a start
+% makes only the imports (compiling them was ~13 ms of each start).
 import_into_user :-
     legacy_dir(Dir),                    % restored: no load context to resolve paths by
     directory_file_path(Dir, 'lib/tools', Tools),
@@ -37,11 +40,18 @@ import_into_user :-
     user:use_module(Entry, [indigolog/0, indigolog/1]),
     user:use_module(Devices, [device_manager/4]).
 
+compile_libraries :-
+    legacy_dir(Dir),
+    directory_file_path(Dir, 'lib/tools', Tools),
+    directory_file_path(Dir, 'lib/ecl', Ecl),
+    use_module(Tools, []),
+    use_module(Ecl, []).
+
 :- dynamic legacy_dir/1.
 :- prolog_load_context(directory, Dir), retractall(legacy_dir(_)), assertz(legacy_dir(Dir)).
 
 :- (   current_prolog_flag(indigologd_saving_state, true)
-   ->  true
+   ->  compile_libraries
    ;   import_into_user
    ).
 :- initialization(import_into_user, restore).
