@@ -23,11 +23,8 @@ save_indigologd_state(Source, Out) :-
     create_prolog_flag(indigologd_saving_state, true, [type(boolean)]),
     load_files(user:Source, [silent(true)]),
     set_prolog_flag(indigologd_saving_state, false),
-    % The library index, read now and saved with the state: the first
-    % autoload of a run (an application calling delete/3 unqualified) then
-    % finds it loaded and only checks that the index files are the same,
-    % instead of reading INDEX.pl (~10 ms of that first call).
-    '$find_library'(user, delete, 3, _, _),
+    % SWI's library index, kept in the state (prolog/daemon/library_index.pl).
+    library_index:capture_library_index,
     % class(development): the state keeps the flags of a normal start
     % (autoload on, so a domain's calls to libraries still autoload).
     % The temporary name and the rename keep a half-written state from

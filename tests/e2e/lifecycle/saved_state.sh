@@ -43,4 +43,12 @@ run own_state -u INDIGOLOGD_NO_STATE -u INDIGOLOGD_HOME -- "$own"
 run own_sources -u INDIGOLOGD_HOME INDIGOLOGD_NO_STATE=1 -- "$own"
 expect_eq "own type_prolog/1, from the state" "say(ecl)" "$(trace_terms action "$E2E_TMP/own_state.jsonl")"
 expect_eq "own type_prolog/1, from the sources" "say(ecl)" "$(trace_terms action "$E2E_TMP/own_sources.jsonl")"
+# The first autoload of a run from the state uses the library index the
+# state keeps (prolog/daemon/library_index.pl), not SWI's INDEX.pl read
+# again; from the sources SWI reads it, as always. Same outcome of the call.
+auto="$(dirname "$0")/lib/autoloads.pl"
+run auto_state -u INDIGOLOGD_NO_STATE -u INDIGOLOGD_HOME -- "$auto"
+run auto_sources -u INDIGOLOGD_HOME INDIGOLOGD_NO_STATE=1 -- "$auto"
+expect_eq "first autoload from the state" "say(restored)" "$(trace_terms action "$E2E_TMP/auto_state.jsonl")"
+expect_eq "first autoload from the sources" "say(read)" "$(trace_terms action "$E2E_TMP/auto_sources.jsonl")"
 pass "the saved state runs applications as the sources do"
