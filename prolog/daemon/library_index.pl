@@ -10,11 +10,8 @@ application's unqualified delete/3 or member/2) makes SWI-Prolog read its
 library index, INDEX.pl: about 10 ms, paid by the first step that calls
 one, often the first action's. A saved state does not keep that index
 (it is data of the system module `$autoload`), so the build captures it
-(capture_library_index/0, while the state is saved) and a run started
-from the state puts it back (restore_library_index/0, ~1.3 ms) when it
-first meets an undefined predicate, just before SWI-Prolog would have
-read INDEX.pl for it (the user:exception/3 hook, which SWI calls first).
-A run that never autoloads pays nothing.
+(capture_library_index/0, while the state is saved) and each start from
+the state puts it back (restore_library_index/0, ~1.3 ms).
 
 The index is put back only while each index file is the one captured
 (same size and modification time): after SWI-Prolog's library changed,
@@ -27,8 +24,7 @@ SWI reads its index itself, as without this module. Nothing is done when
 :- dynamic saved_index/3,        % Head, Module, File
            saved_directories/1,  % IndexFiles
            saved_stamp/3,        % IndexFile, Size, Modified
-           restored/0,
-           tried/0.
+           restored/0.
 
 %!  capture_library_index is det.
 %
@@ -100,18 +96,8 @@ stamp(File, Size, Modified) :-
     size_file(File, Size),
     time_file(File, Modified).
 
-% A state may have been saved after the hook ran (while its files loaded).
-:- initialization((retractall(tried), retractall(restored)), restore).
-
-% Once per run, at the first undefined predicate; then SWI-Prolog goes on
-% as always (the hook fails): autoloading, or the existence error.
-:- multifile user:exception/3.
-user:exception(undefined_predicate, _, _) :-
-    \+ tried,
-    with_mutex(library_index,
-               (   tried
-               ->  true
-               ;   restore_library_index,
-                   assertz(tried)
-               )),
-    fail.
+% When the state starts, before any step runs. (Put back lazily, from the
+% user:exception/3 hook at the first undefined predicate, it was inside a
+% step: an event's interrupt thrown while the hook ran turned into an
+% "Unknown procedure" fault of the run.)
+:- initialization(restore_library_index, restore).

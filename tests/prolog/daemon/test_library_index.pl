@@ -14,8 +14,7 @@ forget_swi_index :-
 
 reset :-
     forget_swi_index,
-    retractall(library_index:restored),
-    retractall(library_index:tried).
+    retractall(library_index:restored).
 
 index_size(N) :-
     predicate_property('$autoload':library_index(_, _, _), number_of_clauses(N)).
@@ -64,15 +63,5 @@ test(index_file_changed) :-
     restore_library_index,
     \+ library_index_restored,
     \+ '$autoload':autoload_directories(_).
-
-% The hook: the first undefined predicate of a run puts the index back,
-% once; the call then goes on as SWI-Prolog makes it (here an existence
-% error: no library defines it).
-test(first_undefined_predicate_restores) :-
-    capture_library_index,
-    reset,
-    catch(user:no_such_predicate_anywhere(1), error(existence_error(procedure, _), _), true),
-    library_index_restored,
-    library_index:tried.
 
 :- end_tests(library_index).
