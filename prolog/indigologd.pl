@@ -26,6 +26,7 @@ load an application and pick the program to run. The cycle itself is C++.
 :- use_module(daemon/halt, []).
 :- use_module(daemon/run_snapshot, []).
 :- use_module(daemon/library_index, []).
+:- use_module(daemon/autoload_guard, []).
 % The exogenous port's line check (its thread loads it too, for a test
 % engine of its own): in the saved state, the first line does not pay
 % for compiling it.
