@@ -57,6 +57,7 @@ RunStatus Cycle::run(const CycleOptions& options) {
         if (!initialize_db_.call(0)) throw PrologError("the projector's initializeDB/0 failed");
         start_main_program(true);
         restore_from_snapshot();
+        decide_routing();
     } catch (...) {
         queue_.close();  // no run: the port takes no event it could not keep
         throw;
@@ -477,21 +478,43 @@ bool Cycle::act(term_t next_program, term_t next_history) {
 }
 
 em::ActionOrder Cycle::order_for(term_t action) {
-    term_t route = PL_new_term_refs(3);
-    prolog::put(route, action);
-    if (!action_route_.call(route)) throw PrologError("no route for action " + text_of(action));
-    term_t sensing_args = PL_new_term_refs(2);
-    prolog::put(sensing_args, action);
-
     em::ActionOrder order;
-    char* device = nullptr;
-    order.device = PL_get_atom_chars(route + 1, &device) ? device : text_of(route + 1, false);
-    order.action = text_of(action);
-    // Most actions are their own code: print the term once (writeq is the
-    // dearest part of routing).
-    order.code = PL_compare(route + 2, action) == 0 ? order.action : text_of(route + 2);
-    order.sensing = sensing_.call(sensing_args);
+    functor_t name = 0;
+    const bool by_name = routes_by_name_ && PL_get_functor(action, &name);
+    const auto known = by_name ? device_by_name_.find(name) : device_by_name_.end();
+    if (known != device_by_name_.end()) {
+        order.device = known->second;
+        order.action = action_writer_.text(action);
+        order.code = order.action;  // routed by name: its own code
+    } else {
+        term_t route = PL_new_term_refs(3);
+        prolog::put(route, action);
+        if (!action_route_.call(route)) throw PrologError("no route for action " + text_of(action));
+        char* device = nullptr;
+        order.device = PL_get_atom_chars(route + 1, &device) ? device : text_of(route + 1, false);
+        // Prolog's writer was the dearest part of routing: most actions are
+        // written without it, and most are their own code (written once).
+        order.action = action_writer_.text(action);
+        order.code = PL_compare(route + 2, action) == 0 ? order.action : action_writer_.text(route + 2);
+        constexpr std::size_t kMaxRoutedNames = 10000;
+        if (by_name && device_by_name_.size() < kMaxRoutedNames) device_by_name_.emplace(name, order.device);
+    }
+    if (may_sense_) {
+        term_t sensing_args = PL_new_term_refs(2);
+        prolog::put(sensing_args, action);
+        order.sensing = sensing_.call(sensing_args);
+    }
     return order;
+}
+
+void Cycle::decide_routing() {
+    // The application, the --route table and the projector are all loaded
+    // by now; they are not expected to change while the run goes on.
+    routes_by_name_ = routes_by_name_query_.call(0);
+    may_sense_ = may_sense_query_.call(0);
+    device_by_name_.clear();
+    log::debug("cycle") << "routing " << (routes_by_name_ ? "by action name" : "per action")
+                        << (may_sense_ ? "" : "; no sensing actions");
 }
 
 bool Cycle::execute_domain_action(term_t action, term_t history_with_action, term_t next_history) {

@@ -11,6 +11,7 @@
 #include <functional>
 #include <mutex>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "cycle/cycle_control.hpp"
@@ -21,6 +22,7 @@
 #include "cycle/run_status.hpp"
 #include "em/action_executor.hpp"
 #include "prolog/predicate.hpp"
+#include "prolog/plain_term_writer.hpp"
 #include "prolog/step_interrupt.hpp"
 #include "trace/trace_writer.hpp"
 
@@ -89,6 +91,7 @@ private:
     // the step did not happen.
     bool execute_domain_action(term_t action, term_t history_with_action, term_t next_history);
     em::ActionOrder order_for(term_t action);
+    void decide_routing();
     // --resume: the action was sent before the crash, its outcome never
     // journaled (docs/journal.md). False: it was not executed.
     bool resolve_uncertain(const em::ActionOrder& order, em::ActionOutcome& result);
@@ -120,6 +123,7 @@ private:
     trace::TraceWriter& trace_;
     ExogQueue& queue_;
     prolog::StepInterrupt interrupt_;
+    prolog::PlainTermWriter action_writer_;  // the actions' texts (order_for)
     std::uint64_t interrupts_resent_ = 0;  // interrupt_.resent() when last logged
     CycleOptions options_;
     std::function<void()> on_finished_;
@@ -173,6 +177,14 @@ private:
     const prolog::Predicate main_program_{"indigologd", "main_program", 3};
     const prolog::Predicate history_without_{"indigologd", "history_without", 3};
     const prolog::Predicate action_route_{"execution_info", "action_route", 3};
+    // Decided when the run starts (decide_routing): routed by name and
+    // arity alone, an action's device is asked of Prolog once per name; a
+    // domain that declares no sensing has no sensing action to ask about.
+    const prolog::Predicate routes_by_name_query_{"execution_info", "routes_by_name", 0};
+    const prolog::Predicate may_sense_query_{"projector", "may_sense", 0};
+    bool routes_by_name_ = false;
+    bool may_sense_ = true;
+    std::unordered_map<functor_t, std::string> device_by_name_;
     const prolog::Predicate sensing_value_{"execution_info", "sensing_value", 3};
     const prolog::Predicate exog_from_code_{"execution_info", "exog_from_code", 2};
     const prolog::Predicate nb_setval_{"system", "nb_setval", 2};

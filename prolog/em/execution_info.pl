@@ -1,5 +1,6 @@
 :- module(execution_info,
           [ action_route/3,           % +Action, -Device, -Code
+            routes_by_name/0,
             sensing_value/3,          % +Action, +Outcome, -Value
             exog_from_code/2,         % +Code, -Action
             requested_devices/3,      % +Host, +Port, -Devices
@@ -102,6 +103,24 @@ action_route(Action, Device, Action) :-
     !,
     Device = Device0.
 action_route(Action, internal, Action).
+
+%!  routes_by_name is semidet.
+%
+%   action_route/3 routes every action by its name and arity alone, as
+%   its own code: the application has no how_to_execute/3 and no
+%   mqtt_action/3, and every --route pattern is a name whose arguments
+%   are distinct variables (`pong(_)`, `tick`). The cycle then asks
+%   action_route/3 once per name and arity instead of once per action.
+routes_by_name :-
+    \+ current_predicate(user:how_to_execute/3),
+    \+ clause(user:mqtt_action(_, _, _), _),
+    forall(cli_route(Pattern, _), most_general(Pattern)).
+
+most_general(Pattern) :-
+    callable(Pattern),
+    functor(Pattern, Name, Arity),
+    functor(General, Name, Arity),
+    Pattern =@= General.
 
 %   The environment manager's name of a device term (unbound: internal).
 route_name(Wanted, Name) :-

@@ -5,6 +5,7 @@
             finalizeDB/0,
             handle_sensing/4,         % +A, +H, +S, -H1
             sensing/2,                % +A, -Outcomes
+            may_sense/0,
             sensed/3,                 % +A, -S, +H
             domain/2,                 % ?V, +D
             getdomain/2,              % +D, -L
@@ -912,6 +913,16 @@ sensing(A, Outcomes) :-
     ->  Outcomes = [true, false]
     ;   Outcomes = []
     ).
+
+%!  may_sense is semidet.
+%
+%   The domain declares sensing actions (senses/5 or senses/2): without
+%   them sensing/2 fails for every action.
+may_sense :-
+    (   current_predicate(user:senses/5)
+    ;   current_predicate(user:senses/2)
+    ),
+    !.
 
 %!  sensed(+A, -S, +H) is semidet.
 %

@@ -5,6 +5,7 @@
             finalizeDB/0,
             handle_sensing/4,         % +A, +H, +S, -H1
             sensing/2,                % +A, -Outcomes
+            may_sense/0,
             sensed/3,                 % +A, -S, +H
             domain/2,                 % ?V, +D
             getdomain/2,              % +D, -L
@@ -779,6 +780,13 @@ rejected(S, Out, F, H, V) :-
 %   H1 is H (which has A at its front) with the outcome S of sensing
 %   action A recorded: `[e(A,S)|H]`.
 handle_sensing(A, H, S, [e(A, S)|H]).
+
+%!  may_sense is semidet.
+%
+%   The domain declares sensing actions (senses/1): without them
+%   sensing/2 fails for every action.
+may_sense :-
+    current_predicate(user:senses/1).
 
 %!  sensing(+A, -Outcomes) is semidet.
 %

@@ -7,6 +7,7 @@
             finalizeDB/0,
             handle_sensing/4,         % +A, +H, +S, -H1
             sensing/2,                % +A, -Outcomes
+            may_sense/0,
             sensed/3,                 % +A, -S, +H
             domain/2,                 % ?V, +D
             getdomain/2,              % +D, -L
@@ -110,6 +111,9 @@ roll_db(H, H1) :-
 %   H1 is H (with A at its front) plus the outcome S of A.
 %!  sensing(+A, -Outcomes) is semidet.
 %   A is a sensing action with possible Outcomes.
+%!  may_sense is semidet.
+%   Some action may be a sensing action (the domain declares sensing at
+%   all); when not, sensing/2 fails for every action.
 %!  sensed(+A, -S, +H) is semidet.
 %   A got outcome S, most recently, in H.
 %!  domain(?V, +D) is nondet.
@@ -135,7 +139,7 @@ roll_db(H, H1) :-
 %!  forget_executed(+A) is det.
 %   The rolled database no longer remembers that A was executed.
 
-forwarded([ eval/3, possibly/2, finalizeDB/0, handle_sensing/4, sensing/2, sensed/3,
+forwarded([ eval/3, possibly/2, finalizeDB/0, handle_sensing/4, sensing/2, may_sense/0, sensed/3,
             domain/2, getdomain/2, calc_arg/3, before/2, assume/4,
             system_action/1, must_roll/1, can_roll/1, debug_snapshot/2,
             set_roll_policy/1, forget_executed/1 ]).

@@ -39,4 +39,30 @@ test(only_device_not_over_how_to_execute, [setup(cleanup), cleanup(cleanup)]) :-
     set_cli_default_device(robot),
     action_route(move, D, _), D == wheels.
 
+% routes_by_name/0: the cycle may ask action_route/3 once per name and
+% arity only when no route looks at an action's arguments.
+test(by_name_with_general_patterns, [setup(cleanup), cleanup(cleanup)]) :-
+    add_cli_route(look(_), lamp),
+    add_cli_route(move, arm),
+    set_cli_default_device(robot),
+    routes_by_name.
+test(not_by_name_with_an_argument_pattern, [setup(cleanup), cleanup(cleanup), fail]) :-
+    add_cli_route(look(2), arm),
+    routes_by_name.
+test(not_by_name_with_shared_variables, [setup(cleanup), cleanup(cleanup), fail]) :-
+    add_cli_route(go(X, X), arm),
+    routes_by_name.
+test(not_by_name_with_how_to_execute, [setup(cleanup), cleanup(cleanup), fail]) :-
+    assertz(user:how_to_execute(move, wheels, motor(move))),
+    routes_by_name.
+test(not_by_name_with_mqtt_actions, [setup(cleanup), cleanup((cleanup, retractall(user:mqtt_action(_, _, _)))), fail]) :-
+    assertz(user:mqtt_action(say(X), team, X)),
+    routes_by_name.
+% What by name means: every action of a name routes where the first one did.
+test(by_name_routes_agree, [setup(cleanup), cleanup(cleanup)]) :-
+    add_cli_route(look(_), lamp),
+    routes_by_name,
+    forall(member(A-B, [look(1)-look(x), move-move, go(1, 2)-go(a, b)]),
+           ( action_route(A, D, CA), action_route(B, D, CB), CA == A, CB == B )).
+
 :- end_tests(cli_routes).

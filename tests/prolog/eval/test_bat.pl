@@ -58,6 +58,7 @@ test(have_executed_binds, [all(P == [b, a])]) :- holds(haveExecuted(move(r1, P))
 test(sensing_action_senses2, [true(O == [])]) :- sensing(sense_pos(r1), O).
 test(sensing_action_senses5, [true(O == [no, yes])]) :- sensing(check_light, O).
 test(not_sensing, [fail]) :- sensing(tick, _).
+test(may_sense) :- may_sense.
 test(handle_sensing, [true(H == [e(sense_pos(r1), kitchen), sense_pos(r1)])]) :-
     initializeDB, handle_sensing(sense_pos(r1), [sense_pos(r1)], kitchen, H).
 test(outcome_sets_fluent) :- holds(pos(r1) = kitchen, [e(sense_pos(r1), kitchen), sense_pos(r1)]).

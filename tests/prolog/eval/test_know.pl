@@ -107,6 +107,8 @@ test(no_initial_value, [fail]) :-
 
 :- begin_tests(know_sensing, [setup(reset)]).
 
+test(may_sense) :- know:may_sense.
+
 test(settles_narrows_to_one, [true(Vs == [3])]) :-
     pvals(treasure, [e(look, 1), look, right, right], Vs).
 test(rejects_removes, [true(Vs == [3, 4])]) :-
