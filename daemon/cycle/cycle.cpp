@@ -727,6 +727,12 @@ void Cycle::restore_from_snapshot() {
 
 void Cycle::pause_after_action() {
     if (!wait_step_available_) return;
+    // Set by the legacy layer's set_option(wait_step, _): until then no
+    // application asked for pauses, and the query is spared (~5k
+    // instructions an action).
+    static const atom_t flag = PL_new_atom("indigologd_wait_step");
+    atom_t value = 0;
+    if (!PL_current_prolog_flag(flag, PL_ATOM, &value)) return;
     double seconds = 0;
     try {
         term_t args = PL_new_term_refs(1);

@@ -141,7 +141,15 @@ set_option(Option, Value) :-
     must_be(atom, Option),
     option_name(Option, Name),
     retractall(option_value(Name, _)),
-    assertz(option_value(Name, Value)).
+    assertz(option_value(Name, Value)),
+    note_option(Name).
+
+% The C++ cycle asks legacy_entry:wait_step/1 after each executed action
+% only once wait_step has been set (a Prolog flag, read without a query).
+note_option(wait_step) :-
+    !,
+    create_prolog_flag(indigologd_wait_step, set, [type(atom)]).
+note_option(_).
 
 option_name(Option, Name) :-
     downcase_atom(Option, Name).

@@ -126,4 +126,10 @@ test(not_a_number, [true(S =:= 0)]) :-
     legacy_entry:wait_step(S),
     legacy_tools:set_option(wait_step, 0).
 
+% The cycle asks wait_step/1 only once this flag exists.
+test(flag_for_the_cycle, [true(V == set)]) :-
+    legacy_tools:set_option(wait_step, 2),
+    current_prolog_flag(indigologd_wait_step, V),
+    legacy_tools:set_option(wait_step, 0).
+
 :- end_tests(wait_step).
