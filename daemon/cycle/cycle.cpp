@@ -351,19 +351,7 @@ Cycle::StepKind Cycle::compute_step(term_t next_program, term_t next_history) {
         seed_random_choices();
         // A replayed step is not interrupted: what arrives meanwhile waits
         // for the live run (the journal says what entered the history here).
-        if (journal_->replaying()) {
-            term_t final_args = PL_new_term_refs(2);
-            prolog::put(final_args, program_);
-            prolog::put(final_args + 1, history_);
-            if (final_.call(final_args)) return StepKind::final;
-            term_t trans_args = PL_new_term_refs(4);
-            prolog::put(trans_args, program_);
-            prolog::put(trans_args + 1, history_);
-            if (!trans_.call(trans_args)) return StepKind::failed;
-            prolog::put(next_program, trans_args + 2);
-            prolog::put(next_history, trans_args + 3);
-            return StepKind::trans;
-        }
+        if (journal_->replaying()) return query_step(next_program, next_history);
     }
     if (!queue_.begin_step(interrupt_)) return StepKind::interrupted;  // absorb them first
     struct Watched {  // the watcher reports a step thinking for long
@@ -381,30 +369,30 @@ Cycle::StepKind Cycle::compute_step(term_t next_program, term_t next_history) {
         }
     } fed{feed_, counted};
     try {
-        term_t final_args = PL_new_term_refs(2);
-        prolog::put(final_args, program_);
-        prolog::put(final_args + 1, history_);
-        if (final_.call(final_args)) {
-            queue_.end_step(interrupt_);
-            counted = true;
-            return StepKind::final;
-        }
-        term_t trans_args = PL_new_term_refs(4);
-        prolog::put(trans_args, program_);
-        prolog::put(trans_args + 1, history_);
-        bool moved = trans_.call(trans_args);
+        const StepKind kind = query_step(next_program, next_history);
         queue_.end_step(interrupt_);
         counted = true;
-        if (!moved) return StepKind::failed;
-        prolog::put(next_program, trans_args + 2);
-        prolog::put(next_history, trans_args + 3);
-        return StepKind::trans;
+        return kind;
     } catch (const PrologError& error) {
         queue_.end_step(interrupt_);
         if (!error.interrupted()) throw;
         note_interrupt();
         return StepKind::interrupted;
     }
+}
+
+Cycle::StepKind Cycle::query_step(term_t next_program, term_t next_history) {
+    // final/2, then trans/4, in one query (transfinal:next_step/5).
+    term_t args = PL_new_term_refs(5);
+    prolog::put(args, program_);
+    prolog::put(args + 1, history_);
+    if (!next_step_.call(args)) return StepKind::failed;
+    static const atom_t final_kind = PL_new_atom("final");
+    atom_t kind = 0;
+    if (PL_get_atom(args + 2, &kind) && kind == final_kind) return StepKind::final;
+    prolog::put(next_program, args + 3);
+    prolog::put(next_history, args + 4);
+    return StepKind::trans;
 }
 
 bool Cycle::act(term_t next_program, term_t next_history) {

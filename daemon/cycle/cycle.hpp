@@ -92,6 +92,8 @@ private:
     bool execute_domain_action(term_t action, term_t history_with_action, term_t next_history);
     em::ActionOrder order_for(term_t action);
     void decide_routing();
+    // The step's final/trans query; no interrupt bookkeeping.
+    StepKind query_step(term_t next_program, term_t next_history);
     // --resume: the action was sent before the crash, its outcome never
     // journaled (docs/journal.md). False: it was not executed.
     bool resolve_uncertain(const em::ActionOrder& order, em::ActionOutcome& result);
@@ -158,8 +160,7 @@ private:
     long step_ = 0;  // transitions made since the run's start: the journal's clock
     bool replay_end_seen_ = false;
 
-    const prolog::Predicate final_{"transfinal", "final", 2};
-    const prolog::Predicate trans_{"transfinal", "trans", 4};
+    const prolog::Predicate next_step_{"transfinal", "next_step", 5};
     const prolog::Predicate initialize_db_{"projector", "initializeDB", 0};
     const prolog::Predicate finalize_db_{"projector", "finalizeDB", 0};
     const prolog::Predicate must_roll_{"projector", "must_roll", 1};

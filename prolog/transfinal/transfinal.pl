@@ -1,6 +1,7 @@
 :- module(transfinal,
           [ trans/4,                  % +E, +H, -E1, -H1
             final/2,                  % +E, +H
+            next_step/5,              % +E, +H, -Kind, -E1, -H1
             ttrans/4,                 % +E, +H, -E1, -H1
             ttrans/5,                 % +E, +H, -E1, -H1, +Max
             trans_star/4,             % +E, +H, -E1, -H1
@@ -84,6 +85,18 @@ trans(A, H, [], [A1|H]) :-
     *-> possible(A1, H)
     ;   known_action(A),
         fail
+    ).
+
+%!  next_step(+E, +H, -Kind, -E1, -H1) is semidet.
+%
+%   The cycle's step in one call: Kind is `final` when (E,H) may legally
+%   terminate (E1, H1 left unbound), else `trans` and (E1,H1) is the first
+%   transition of trans/4; fails when there is neither.
+next_step(E, H, Kind, E1, H1) :-
+    (   final(E, H)
+    ->  Kind = final
+    ;   trans(E, H, E1, H1)
+    ->  Kind = trans
     ).
 
 %!  final(+E, +H) is semidet.

@@ -141,3 +141,24 @@ test(tfinal_not_with_action, [fail]) :- initializeDB, tfinal([?(true), a], []).
 test(do_all, [true(L == [[a], [b]])]) :- initializeDB, findall(H, do(ndet(a, b), [], H), L).
 
 :- end_tests(closures).
+
+% next_step/5, the cycle's one query per step: final first, else the
+% first transition, else failure.
+:- begin_tests(next_step).
+
+test(final_first, [true(K == final)]) :-
+    initializeDB,
+    next_step(star(a), [], K, E1, H1),
+    var(E1), var(H1).
+test(first_transition, [true(K-H1 == trans-[a])]) :-
+    initializeDB,
+    next_step([a, b], [], K, _, H1).
+test(the_same_as_trans, [true(E1-H1 == E2-H2)]) :-
+    initializeDB,
+    next_step([?(true), b, c], [], trans, E1, H1),
+    once(trans([?(true), b, c], [], E2, H2)).
+test(neither, [fail]) :-
+    initializeDB,
+    next_step([?(false), a], [], _, _, _).
+
+:- end_tests(next_step).
