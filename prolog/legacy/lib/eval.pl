@@ -92,25 +92,20 @@ currently(F, V) :-
                  *        THE CURRENT STEP       *
                  *******************************/
 
-% The cycle calls trans/4 and final/2 from C: at frame level 1. Calls
-% from inside the transition system are deeper. The history is noted in a
-% backtrackable global variable: no copy, and gone with the step.
+% The cycle makes each step with one call of transfinal:next_step/5 from
+% C; the history is noted there, in a backtrackable global variable: no
+% copy, gone with the step, and not changed by the steps a search tries
+% (they call trans/4 and final/2, not next_step/5).
 :- public note_now/1.
 note_now(H) :-
-    prolog_current_frame(Frame),
-    (   prolog_frame_attribute(Frame, level, Level),
-        Level =< 2
-    ->  b_setval(legacy_now, H)
-    ;   true
-    ).
+    b_setval(legacy_now, H).
 
 wrap_step_predicates :-
     (   (   wrapped_step
-        ;   \+ current_predicate(transfinal:trans/4)
+        ;   \+ current_predicate(transfinal:next_step/5)
         )
     ->  true
-    ;   wrap_predicate(transfinal:trans(_, H, _, _), legacy_now, W1, (legacy_eval:note_now(H), W1)),
-        wrap_predicate(transfinal:final(_, H), legacy_now, W2, (legacy_eval:note_now(H), W2)),
+    ;   wrap_predicate(transfinal:next_step(_, H, _, _, _), legacy_now, W, (legacy_eval:note_now(H), W)),
         assertz(wrapped_step)
     ).
 

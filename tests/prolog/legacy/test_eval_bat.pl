@@ -19,7 +19,7 @@ load(App) :-
 % The cycle calls trans/4 from C (frame level 1): a thread's goal is too.
 step_in_thread(E, H) :-
     retractall(user:found(_)),
-    thread_create(transfinal:trans(E, H, _, _), T, []),
+    thread_create(transfinal:next_step(E, H, _, _, _), T, []),  % as the cycle steps
     thread_join(T, Status),
     Status == true.
 
