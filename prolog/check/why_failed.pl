@@ -128,6 +128,10 @@ blocked(interrupt(V, C, E), H, Ps, B) :-
 blocked(while(_, E), H, Ps, B) :-
     !,
     blocked(E, H, Ps, B).
+blocked(executed_interrupts(Is, _, E2), H, Ps, B) :-
+    !,
+    transfinal:interrupt_chain(Is, E2, Chain),
+    blocked(Chain, H, Ps, B).
 blocked(prioritized_interrupts(L), H, Ps, B) :-
     !,
     (   L = [I|_]

@@ -12,6 +12,7 @@ construct(interrupt(_, _)).
 construct(interrupt(_, _, _)).
 construct(prioritized_interrupts(_)).
 construct(prioritized_interrupts_simple(_)).
+construct(executed_interrupts(_, _, _)).
 construct(gexec(_, _)).
 construct(gexec_first(_, _, _, _)).
 construct(goal(_, _, _, _)).
@@ -158,7 +159,59 @@ interrupts_program(L, E) :-
     system_interrupts(S),
     findall(I, system_interrupt(I), Extra),
     append([S, Extra, L], All),
-    foldr_pconc(All, E).
+    grouped_pconc(All, E).
+
+% The interrupts that lead All and fire when an action has been executed
+% (the system interrupts: haveExecuted(halt), haveExecuted(abort), ...)
+% become one executed_interrupts/3 group before the pconc chain of the
+% rest: at nearly every step none of them can fire, and the group finds
+% that with one test of their conditions' disjunction instead of one
+% pconc level and one test each.
+grouped_pconc(All, E) :-
+    executed_prefix(All, Group, Rest),
+    foldr_pconc(Rest, E0),
+    (   Group = [_, _|_]
+    ->  group_condition(Group, Any),
+        E = executed_interrupts(Group, Any, E0)
+    ;   interrupt_chain(Group, E0, E)
+    ).
+
+executed_prefix([I|Is], [I|Group], Rest) :-
+    I = interrupt(haveExecuted(A), _),
+    ground(A),
+    !,
+    executed_prefix(Is, Group, Rest).
+executed_prefix(Rest, [], Rest).
+
+group_condition([interrupt(C, _)], C) :- !.
+group_condition([interrupt(C, _)|Is], or(C, Any)) :-
+    group_condition(Is, Any).
+
+%   interrupt_chain(+Interrupts, +E2, -E): the pconc chain the group
+%   stands for, Interrupts (highest priority first) before E2; a finished
+%   E2 ([]) leaves the last interrupt alone, as pair/4 does.
+interrupt_chain([], E2, E2).
+interrupt_chain([I|Is], E2, E) :-
+    interrupt_chain(Is, E2, E3),
+    pair(pconc, I, E3, E).
+
+% executed_interrupts(Is, Any, E2) is the pconc chain of the interrupts Is
+% before E2, Any the disjunction of their (ground) conditions. When Any is
+% false, none of Is can move and E2 steps; when it holds, the chain itself
+% steps, exactly as it would have.
+trans_c(executed_interrupts(Is, Any, E2), H, E, H1) :-
+    (   \+ holds(Any, H)
+    ->  trans(E2, H, E3, H1),
+        (   E3 == []
+        ->  interrupt_chain(Is, [], E)
+        ;   E = executed_interrupts(Is, Any, E3)
+        )
+    ;   interrupt_chain(Is, E2, Chain),
+        trans(Chain, H, E, H1)
+    ).
+final_c(executed_interrupts(Is, _, E2), H) :-
+    interrupt_chain(Is, E2, Chain),
+    final(Chain, H).
 
 %!  interrupts_hook(+L, -E) is semidet.
 %

@@ -101,6 +101,58 @@ test(interrupts_running_after_stop, [fail]) :-
 
 :- end_tests(interrupts).
 
+% executed_interrupts/3: the leading interrupts on executed actions (the
+% system ones) as one group. Every step is the explicit pconc chain's
+% step, whatever was executed, and the group is kept while none fires.
+:- begin_tests(executed_interrupts).
+
+% E with every group written out as the pconc chain it stands for.
+chained(E, E) :- var(E), !.
+chained(executed_interrupts(Is, _, E2), E) :- !,
+    chained(E2, C2), transfinal:interrupt_chain(Is, C2, E0), chained(E0, E).
+chained(E, C) :- compound(E), !,
+    E =.. [F|Args], maplist(chained, Args, Cs), C =.. [F|Cs].
+chained(E, E).
+
+% All steps of E at H, chained, in order.
+steps(E, H, Steps) :-
+    findall(C-H1, ( trans(E, H, E1, H1), chained(E1, C) ), Steps).
+
+group_and_chain(L, Group, Chain) :-
+    transfinal:interrupts_program(L, Group),
+    transfinal:system_interrupts(S),
+    findall(I, transfinal:system_interrupt(I), Extra),
+    append([S, Extra, L], All),
+    transfinal:foldr_pconc(All, Chain).
+
+test(the_system_interrupts_are_grouped, [true(Is == S)]) :-
+    group_and_chain([interrupt(true, a)], executed_interrupts(Is, _, _), _),
+    transfinal:system_interrupts(S).
+test(same_steps_as_the_chain, [forall(member(H, [[], [halt], [abort], [pause], [reset], [debug],
+                                                   [a, halt], [b, debug, a], [stop_interrupts], [c, stop_interrupts]]))]) :-
+    initializeDB,
+    group_and_chain([interrupt(haveExecuted(c), b), interrupt(true, [a, c])], Group, Chain),
+    steps(Group, H, S1),
+    steps(Chain, H, S2),
+    S1 == S2.
+test(same_final_as_the_chain, [forall(member(H-L, [[]-[interrupt(false, a)], [stop_interrupts]-[interrupt(true, a)],
+                                                    [halt]-[interrupt(false, a)]]))]) :-
+    initializeDB,
+    group_and_chain(L, Group, Chain),
+    ( final(Group, H) -> F1 = true ; F1 = false ),
+    ( final(Chain, H) -> F2 = true ; F2 = false ),
+    F1 == F2.
+test(kept_while_none_fires, [true(H1 == [a])]) :-
+    initializeDB,
+    group_and_chain([interrupt(true, a)], Group, _),
+    once(trans(Group, [], E1, H1)),
+    E1 = executed_interrupts(_, _, _).
+% The online runs of the interrupts tests above, through the group.
+test(halt_through_the_group, [true(A == [a, exog(halt), halt_exec])]) :-
+    online(prioritized_interrupts([interrupt(true, a)]), [exog([1-halt])], A, final).
+
+:- end_tests(executed_interrupts).
+
 :- begin_tests(gexec_goal_atomic_sync).
 
 test(gexec_final_with_body) :- initializeDB, final(gexec(n < 2, star(inc)), []).
