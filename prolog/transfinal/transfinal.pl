@@ -72,7 +72,7 @@ trans(E, _, _, _) :-
     !,
     instantiation_error(E).
 trans(E, H, E1, H1) :-
-    is_construct(E),
+    construct(E),
     !,
     trans_c(E, H, E1, H1).
 trans(E, H, E1, H1) :-
@@ -107,7 +107,7 @@ final(E, _) :-
     !,
     instantiation_error(E).
 final(E, H) :-
-    is_construct(E),
+    construct(E),
     !,
     final_c(E, H).
 final(E, H) :-
@@ -159,9 +159,8 @@ unknown_program(A) :-
     ;   type_error(program, A)
     ).
 
-% construct(?Pattern): one fact per construct, indexed on the term.
-is_construct(E) :-
-    construct(E).
+% construct(?Pattern): one fact per construct, indexed on the term (trans/4
+% and final/2 call it directly: a wrapper was one more call at every level).
 
 proc_body(E, Body) :-
     current_predicate(user:proc/2),
