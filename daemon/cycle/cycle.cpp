@@ -714,23 +714,12 @@ void Cycle::restore_from_snapshot() {
 }
 
 void Cycle::pause_after_action() {
-    if (!wait_step_available_) return;
-    // Set by the legacy layer's set_option(wait_step, _): until then no
-    // application asked for pauses, and the query is spared (~5k
-    // instructions an action).
+    // The legacy layer's set_option(wait_step, N) keeps the pause in this
+    // flag, in seconds (0.0 for none): read without a query. No flag, no
+    // legacy option set: no pause.
     static const atom_t flag = PL_new_atom("indigologd_wait_step");
-    atom_t value = 0;
-    if (!PL_current_prolog_flag(flag, PL_ATOM, &value)) return;
     double seconds = 0;
-    try {
-        term_t args = PL_new_term_refs(1);
-        if (!wait_step_.call(args) || !PL_get_float(args, &seconds)) return;
-    } catch (const PrologError& error) {
-        // No legacy layer loaded (or a broken option): no pauses, said once.
-        log::debug("cycle") << "no wait_step option: " << error.what();
-        wait_step_available_ = false;
-        return;
-    }
+    if (!PL_current_prolog_flag(flag, PL_FLOAT, &seconds)) return;
     if (seconds <= 0) return;
     log::debug("cycle") << "wait_step: pausing " << seconds << " s";
     // In slices, so that a stop request is not kept waiting.

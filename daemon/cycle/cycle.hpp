@@ -109,7 +109,8 @@ private:
     void record_interrupt(const em::ExogEvent& cause, const std::string& text);
     void wait_for_exogenous_event();
     // The legacy option wait_step (seconds to pause after each executed
-    // domain action, set_option(wait_step, N)), read after every action.
+    // domain action, set_option(wait_step, N)), read after every action
+    // from the flag the legacy layer keeps.
     void pause_after_action();
     void hold_while_paused();
     void snapshot(term_t history);
@@ -172,8 +173,6 @@ private:
     // A system action's name the application declares as its own action
     // (the vanilla interpreters' stop_interrupts): executed, not handled.
     const prolog::Predicate application_action_{"transfinal", "application_action", 1};
-    const prolog::Predicate wait_step_{"legacy_entry", "wait_step", 1};
-    bool wait_step_available_ = true;
     const FluentReader fluent_reader_;
     const prolog::Predicate main_program_{"indigologd", "main_program", 3};
     const prolog::Predicate history_without_{"indigologd", "history_without", 3};

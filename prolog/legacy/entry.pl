@@ -180,12 +180,12 @@ answering(Answer, Goal, Result) :-
 %
 %   The pause the legacy cycle made after executing each domain action:
 %   the `wait_step` option (set_option(wait_step, N)), 0.0 when unset, 0
-%   or no number. The C++ cycle asks it after every executed action.
+%   or no number. legacy_tools:set_option/2 keeps it in the flag
+%   `indigologd_wait_step`, which the C++ cycle reads after every executed
+%   action.
 wait_step(Seconds) :-
-    (   catch(legacy_tools:get_option(wait_step, N), _, fail),
-        number(N),
-        N > 0
-    ->  Seconds is float(N)
+    (   current_prolog_flag(indigologd_wait_step, S)
+    ->  Seconds = S
     ;   Seconds = 0.0
     ).
 

@@ -144,11 +144,16 @@ set_option(Option, Value) :-
     assertz(option_value(Name, Value)),
     note_option(Name).
 
-% The C++ cycle asks legacy_entry:wait_step/1 after each executed action
-% only once wait_step has been set (a Prolog flag, read without a query).
+% The C++ cycle reads the pause after each action from a Prolog flag
+% (no query): wait_step's seconds, 0.0 when it is 0 or no number.
 note_option(wait_step) :-
     !,
-    create_prolog_flag(indigologd_wait_step, set, [type(atom)]).
+    option_value(wait_step, N),
+    (   number(N), N > 0
+    ->  Seconds is float(N)
+    ;   Seconds = 0.0
+    ),
+    create_prolog_flag(indigologd_wait_step, Seconds, [type(float)]).
 note_option(_).
 
 option_name(Option, Name) :-

@@ -126,10 +126,12 @@ test(not_a_number, [true(S =:= 0)]) :-
     legacy_entry:wait_step(S),
     legacy_tools:set_option(wait_step, 0).
 
-% The cycle asks wait_step/1 only once this flag exists.
-test(flag_for_the_cycle, [true(V == set)]) :-
+% The cycle reads the pause from this flag.
+test(flag_for_the_cycle, [true(V-W == 2.0-0.0)]) :-
     legacy_tools:set_option(wait_step, 2),
     current_prolog_flag(indigologd_wait_step, V),
+    legacy_tools:set_option(wait_step, soon),
+    current_prolog_flag(indigologd_wait_step, W),
     legacy_tools:set_option(wait_step, 0).
 
 :- end_tests(wait_step).
