@@ -49,31 +49,40 @@ bool StepInterrupt::raise() {
     // One signal per step is enough: the first one aborts it.
     if (raised_generation_.exchange(current) == current) return false;
     if (!PL_thread_raise(thread_id_, signal_)) return false;
+    bool wake = false;
     {
         std::lock_guard<std::mutex> lock(resend_mutex_);
         resend_generation_ = current;
+        wake = resender_idle_;
     }
-    resend_wanted_.notify_one();
+    // A re-sender busy with an earlier step's raise finds this one when it
+    // next wakes: no wake-up per event for a safety net.
+    if (wake) resend_wanted_.notify_one();
     return true;
 }
 
 void StepInterrupt::resend_while_running() {
     std::unique_lock<std::mutex> lock(resend_mutex_);
-    for (;;) {
-        resend_wanted_.wait(lock, [&] { return resend_stop_ || resend_generation_ != 0; });
-        if (resend_stop_) return;
+    while (!resend_stop_) {
+        if (resend_generation_ == 0) {
+            resender_idle_ = true;
+            resend_wanted_.wait(lock, [&] { return resend_stop_ || resend_generation_ != 0; });
+            resender_idle_ = false;
+            continue;
+        }
         const std::uint64_t watched = resend_generation_;
         std::chrono::milliseconds delay = kFirstResend;
         for (;;) {
-            // A newer raise (another step) or the end of the process ends this watch.
-            if (resend_wanted_.wait_for(lock, delay, [&] { return resend_stop_ || resend_generation_ != watched; }))
+            if (resend_wanted_.wait_for(lock, delay, [&] { return resend_stop_; })) return;
+            if (resend_generation_ != watched) break;  // a later step's raise: watched from now on
+            if (!active_ || generation_.load() != watched) {  // the step ended: delivered
+                resend_generation_ = 0;
                 break;
-            if (!active_ || generation_.load() != watched) break;  // the step ended: delivered
+            }
             PL_thread_raise(thread_id_, signal_);
             ++resent_;
             delay = std::min(delay * 2, kLongestResend);
         }
-        if (resend_generation_ == watched) resend_generation_ = 0;
     }
 }
 

@@ -24,8 +24,9 @@ namespace indigologd::prolog {
 // ("foreign predicate ... did not clear exception"); the step then runs
 // on, and a search that never ends would never react again. So a thread
 // of the interrupt's own sends the signal again while the step it was
-// raised for is still running: after 50 ms, then at doubling intervals up
-// to half a second. A delivered signal ends its step long before that.
+// raised for is still running: after 50 ms (up to 100 ms for a raise made
+// while it watched an earlier one), then at doubling intervals up to half
+// a second. A delivered signal ends its step long before that.
 class StepInterrupt {
 public:
     // Installs the handler. Call on the cycle's thread, once per process.
@@ -75,6 +76,7 @@ private:
     std::condition_variable resend_wanted_;
     std::uint64_t resend_generation_ = 0;  // the generation last raised (0: none to watch)
     bool resend_stop_ = false;
+    bool resender_idle_ = false;  // waiting for a raise (raise() wakes it only then)
     std::thread resender_;
 };
 
