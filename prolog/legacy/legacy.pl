@@ -14,6 +14,7 @@ changed.
 */
 
 :- use_module(library(filesex), [directory_file_path/3]).
+:- use_module(library(lists), [member/2]).
 :- use_module(loader, []).
 :- use_module(entry, []).
 :- use_module(devices, []).
@@ -30,22 +31,25 @@ changed.
 % libraries compiled, imported nowhere (compile_libraries/0): a start
 % makes only the imports (compiling them was ~13 ms of each start).
 import_into_user :-
-    legacy_dir(Dir),                    % restored: no load context to resolve paths by
-    directory_file_path(Dir, 'lib/tools', Tools),
-    directory_file_path(Dir, 'lib/ecl', Ecl),
-    directory_file_path(Dir, entry, Entry),
-    directory_file_path(Dir, devices, Devices),
-    user:use_module(Tools),
-    user:use_module(Ecl),
+    old_libraries(Libraries),
+    forall(member(Library, Libraries), user:use_module(Library)),
+    legacy_file(entry, Entry),
+    legacy_file(devices, Devices),
     user:use_module(Entry, [indigolog/0, indigolog/1]),
     user:use_module(Devices, [device_manager/4]).
 
 compile_libraries :-
-    legacy_dir(Dir),
-    directory_file_path(Dir, 'lib/tools', Tools),
-    directory_file_path(Dir, 'lib/ecl', Ecl),
-    use_module(Tools, []),
-    use_module(Ecl, []).
+    old_libraries(Libraries),
+    forall(member(Library, Libraries), use_module(Library, [])).
+
+% The old lib/'s files imported into user: tools.pl and ecl.pl.
+old_libraries([Tools, Ecl]) :-
+    legacy_file('lib/tools', Tools),
+    legacy_file('lib/ecl', Ecl).
+
+legacy_file(Name, Path) :-
+    legacy_dir(Dir),                    % restored: no load context to resolve paths by
+    directory_file_path(Dir, Name, Path).
 
 :- dynamic legacy_dir/1.
 :- prolog_load_context(directory, Dir), retractall(legacy_dir(_)), assertz(legacy_dir(Dir)).
