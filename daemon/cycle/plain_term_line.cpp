@@ -1,12 +1,13 @@
 #include "cycle/plain_term_line.hpp"
 
+#include "prolog/plain_term_writer.hpp"
+
 namespace indigologd::cycle {
 
 namespace {
 
-bool lower(char c) { return c >= 'a' && c <= 'z'; }
+using prolog::name_char;
 bool digit(char c) { return c >= '0' && c <= '9'; }
-bool name_char(char c) { return lower(c) || digit(c) || (c >= 'A' && c <= 'Z') || c == '_'; }
 
 // Longer integers are left to the reader (big integers, the int64 edge).
 constexpr std::size_t kMaxDigits = 18;
@@ -53,7 +54,7 @@ bool PlainTermLine::term(std::size_t depth, std::size_t max_depth) {
 
 bool PlainTermLine::name(std::string_view& out) {
     const std::size_t start = at_;
-    if (at_ == text_.size() || !lower(text_[at_])) return false;
+    if (at_ == text_.size() || !prolog::name_start_char(text_[at_])) return false;
     while (at_ < text_.size() && name_char(text_[at_])) ++at_;
     out = text_.substr(start, at_ - start);
     return true;

@@ -56,11 +56,8 @@ bool PlainTermWriter::plain_name(atom_t name, std::string& out) {
 }
 
 bool PlainTermWriter::decide(atom_t name, const char* chars, size_t length) {
-    bool plain = length > 0 && chars[0] >= 'a' && chars[0] <= 'z';
-    for (size_t i = 1; plain && i < length; ++i) {
-        const char c = chars[i];
-        plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
-    }
+    bool plain = length > 0 && name_start_char(chars[0]);
+    for (size_t i = 1; plain && i < length; ++i) plain = name_char(chars[i]);
     if (plain) {
         // writeq writes an operator functor in operator syntax (`a mod b`).
         Frame frame;

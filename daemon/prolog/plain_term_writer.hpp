@@ -8,6 +8,15 @@
 
 namespace indigologd::prolog {
 
+// The characters of a name writeq/1 writes unquoted (when it is no
+// operator): a lowercase ASCII letter first, then letters, digits, `_`.
+// The port's plain-line reader (cycle/plain_term_line.cpp) reads names by
+// the same rule.
+inline bool name_start_char(char c) { return c >= 'a' && c <= 'z'; }
+inline bool name_char(char c) {
+    return name_start_char(c) || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+}
+
 // The writeq/1 text of the terms most actions are — `inc(3)`, `pong(12)`,
 // `goto(kitchen, 2)`, `tick` — written here without Prolog's writer, which
 // costs ~5k instructions a term (the dearest part of routing an action).
