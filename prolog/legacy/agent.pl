@@ -129,7 +129,7 @@ next_message(legacy_prolog_agent(G, step(N0, A)), H, N, Message) :-
 %   never a second one.
 start_agent(G) :-
     (   agent(G, Thread, _)
-    ->  (   catch(thread_property(Thread, status(_)), _, fail)
+    ->  (   catch(thread_property(Thread, status(_)), error(_, _), fail)
         ->  true
         ;   create_agent_thread(G)
         )
@@ -159,8 +159,10 @@ answer(G, N, A, H) :-
     ;   outcome_in_history(A, H, Outcome),
         assertz(outcome(N, Outcome))
     ),
-    agent(G, Thread, _),
-    catch(thread_send_message(Thread, wake), _, true).
+    (   agent(G, Thread, _)
+    ->  catch(thread_send_message(Thread, wake), error(_, _), true)
+    ;   true                            % its last message was read and it ended
+    ).
 
 %   outcome_in_history(+A, +H, -Outcome): what the device answered to the
 %   last A of H (exogenous events may have entered on top of it); when
@@ -184,28 +186,36 @@ outcome_in_history(A, H, Outcome) :-
 %   The agent's messages are facts (posted/2) it asserts before it wakes
 %   the cycle through the queue: an interrupt that ends the wait (or
 %   takes a wake-up with it) loses nothing.
+%   The facts outlive the agent: a final step computed again, after it
+%   stopped the agent, reads the same last message.
 message(G, N, Message) :-
-    agent(G, _, Queue),
     repeat,
     (   posted(N, M)
     ->  !,
         Message = M
-    ;   thread_get_message(Queue, _, [timeout(0.2)]),
+    ;   agent(G, _, Queue)
+    ->  thread_get_message(Queue, _, [timeout(0.2)]),
+        fail
+    ;   !,
         fail
     ).
 
-%   Stops the agent's thread (when it still runs) and forgets it.
+%   Stops the agent's thread (when it still runs) and then forgets it:
+%   an interrupt anywhere in between leaves the record, and the step
+%   computed again stops what is left. Only errors are caught, so that
+%   an interrupt raised meanwhile ends the step.
 stop_agent(G) :-
-    forall(retract(agent(G, Thread, Queue)),
+    forall(agent(G, Thread, Queue),
            ( stop_thread(Thread),
-             catch(message_queue_destroy(Queue), _, true) )).
+             catch(message_queue_destroy(Queue), error(_, _), true) )),
+    retractall(agent(G, _, _)).
 
 stop_thread(Thread) :-
-    (   catch(thread_property(Thread, status(running)), _, fail)
-    ->  catch(thread_signal(Thread, throw(legacy_agent_stopped)), _, true)
+    (   catch(thread_property(Thread, status(running)), error(_, _), fail)
+    ->  catch(thread_signal(Thread, throw(legacy_agent_stopped)), error(_, _), true)
     ;   true
     ),
-    catch(thread_join(Thread, _), _, true).
+    catch(thread_join(Thread, _), error(_, _), true).
 
 stop_all :-
     forall(agent(G, _, _), stop_agent(G)).

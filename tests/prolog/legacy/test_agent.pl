@@ -74,6 +74,41 @@ run(P, H, Actions, End) :-
     ;   Actions = [], End = failed
     ).
 
+%   run_until(+Last, +P, +H, -P1, -H1): the cycle's loop until the device
+%   answered the action Last; P1 and H1 are the program and history then.
+run_until(Last, P, H, P1, H1) :-
+    transfinal:trans(P, H, P2, [A|H]),
+    once(outcome(A, O)),
+    H2 = [e(A, O), A|H],
+    (   A == Last
+    ->  P1 = P2, H1 = H2
+    ;   run_until(Last, P2, H2, P1, H1)
+    ).
+
+%   final_again(-Again, -Joined): whether the final step computed again is
+%   final, after a first one that stopped the agent (Again), and after one
+%   cut short once the agent's thread had ended (Joined).
+final_again(Again, Joined) :-
+    fresh_run,
+    run_until(climb, legacy_prolog_agent(user:main), [], P, H),
+    (   transfinal:final(P, H), transfinal:final(P, H),
+        \+ legacy_agent:agent(_, _, _)
+    ->  Again = true
+    ;   Again = false
+    ),
+    fresh_run,
+    run_until(climb, legacy_prolog_agent(user:main), [], P2, H2),
+    legacy_agent:agent(_, Thread, Queue),
+    H2 = [e(climb, _)|_],
+    legacy_agent:answer(user:main, 40, climb, H2),  % the outcome handed back
+    thread_join(Thread, _),
+    message_queue_destroy(Queue),
+    (   transfinal:final(P2, H2),
+        \+ legacy_agent:agent(_, _, _)
+    ->  Joined = true
+    ;   Joined = false
+    ).
+
 expected([enter, senseBreeze, smell, senseGold, turn, turn, turn, moveFwd,
           senseBreeze, smell, senseGold, moveFwd, senseBreeze, smell, senseGold,
           moveFwd, senseBreeze, smell, senseGold, turn, moveFwd, senseBreeze,
@@ -178,6 +213,14 @@ test(step_again) :-
     assertion(H3 = [senseBreeze|_]),
     aggregate_all(count, legacy_agent:outcome(1, _), Sent),
     assertion(Sent == 1).
+
+% The final step computed again (the cycle abandoned the first after it
+% had stopped the agent) is final again; so is one whose first try was
+% cut short after the agent's thread ended but before it was forgotten.
+test(final_again) :-
+    quietly(final_again(Again, Joined)),   % the agent's thread writes too
+    assertion(Again == true),
+    assertion(Joined == true).
 
 % An exception raised into the step while it waits for the agent (as the
 % cycle's interrupt does): the step computed again gets the action.
