@@ -741,7 +741,7 @@ axiom_clauses(PI, Generic) :-
 facts_only(Name/Arity) :-
     functor(Head, Name, Arity),
     \+ predicate_property(user:Head, dynamic),
-    catch(forall(clause(user:Head, Body), Body == true), _, fail).
+    catch(forall(clause(user:Head, Body), Body == true), error(_, _), fail).
 
 axiom_clause(causes_val/4, (domain_effect(A, F, V, H) :- Body)) :-
     clause(user:causes_val(A, F, V, C), true),
@@ -828,7 +828,7 @@ maybe_proc(C) :-
     defined(proc/2),
     (   predicate_property(user:proc(_, _), dynamic)
     ->  true
-    ;   catch(\+ \+ clause(user:proc(C, _), _), _, true)
+    ;   catch(\+ \+ clause(user:proc(C, _), _), error(_, _), true)
     ).
 
 plain_tests([], true).

@@ -75,7 +75,7 @@ system_exog(wait_exog).
 declared_by_domain(A) :-
     clause(user:exog_action(A), Body),
     Body \= legacy_entry:system_exog_action(_),
-    catch(user:Body, _, fail),
+    catch(user:Body, error(_, _), fail),
     !.
 
 %!  choose_controller(+Text) is det.

@@ -125,7 +125,9 @@ final(A, _) :-
 %   integer(N).` needs the argument); then A's most general form, which
 %   sees through catch-all clauses (`prim_action(A) :- exog_action(A).`); an error there
 %   (a body that needs its argument bound) counts as "maybe". Names found
-%   are remembered: final/2 asks this of every action it meets.
+%   are remembered: final/2 asks this of every action it meets. Only
+%   errors are caught: the cycle's interrupt, which may fall in the
+%   application's clause, ends the step and is not remembered as "maybe".
 known_action(A) :-
     (   builtin_action(A)
     ->  true
@@ -151,7 +153,7 @@ known_action(A) :-
 declares(Declaration, General) :-
     current_predicate(user:Declaration/1),
     Head =.. [Declaration, General],
-    catch(\+ \+ user:Head, _, true).
+    catch(\+ \+ user:Head, error(_, _), true).
 
 unknown_program(A) :-
     (   callable(A)
@@ -205,7 +207,7 @@ possible(A, H) :-
 application_action(A) :-
     atom(A),
     current_predicate(user:prim_action/1),
-    catch(clause(user:prim_action(A), true), _, fail),
+    catch(clause(user:prim_action(A), true), error(_, _), fail),
     !.
 
 %!  holds(+Cond, +H) is nondet.

@@ -249,7 +249,8 @@ replace_element([X|Xs], Old, New, [Y|Ys]) :-
 %!  catch_fail(:Goal, +Message) is semidet.
 %
 %   Runs Goal once; an exception is reported with Message and the call
-%   fails.
+%   fails. The daemon's interrupt of a step is not the application's
+%   exception: it goes on and ends the step (here and in catch_succ/2).
 catch_fail(Goal, Message) :-
     catch(Goal, Error, (report_exception(Message, Error), fail)),
     !.
@@ -264,6 +265,10 @@ catch_succ(Goal, Message) :-
     ;   true
     ).
 
+report_exception(_, Error) :-
+    Error = indigologd_interrupt(_),
+    !,
+    throw(Error).
 report_exception(Message, Error) :-
     message_to_codes(Error, Codes),
     report_message(warning, [Message, ' ', Codes]).

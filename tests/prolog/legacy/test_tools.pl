@@ -76,6 +76,11 @@ test(catch_succ_and_fail) :-
     with_output_to(string(_), with_error_to_current(user:catch_succ(atom_length(_, _), 'oops'))),
     \+ with_output_to(string(_), with_error_to_current(user:catch_fail(atom_length(_, _), 'oops'))),
     user:catch_fail(true, 'never').
+test(catch_passes_the_interrupt_on) :-
+    catch(user:catch_succ(throw(indigologd_interrupt(3)), 'oops'), E1, true),
+    assertion(E1 == indigologd_interrupt(3)),
+    catch(user:catch_fail(throw(indigologd_interrupt(4)), 'oops'), E2, true),
+    assertion(E2 == indigologd_interrupt(4)).
 
 test(sleep_builtin) :-
     user:sleep(0).

@@ -48,5 +48,18 @@ test(catch_all_declaration, [true(H == [bump])]) :-
 test(guarded_declaration, [true(H == [step(2)])]) :-
     initializeDB, once(trans(step(2), [], _, H)).
 
+% The cycle's interrupt falling in a declaration (final/2 asks whether an
+% action is one) ends the step; the name
+% is not remembered for it, and is an action when the step is computed
+% again.
+test(interrupt_in_declaration, [true(H == [alarm(1)])]) :-
+    initializeDB,
+    b_setval(toy_interrupt_in_declaration, true),
+    catch(\+ final(alarm(1), []), indigologd_interrupt(_), Interrupted = true),
+    b_setval(toy_interrupt_in_declaration, false),
+    assertion(Interrupted == true),
+    assertion(\+ transfinal:known_functor(alarm, 1)),
+    once(trans(alarm(1), [], _, H)).
+
 :- end_tests(unknown_program).
 

@@ -23,12 +23,19 @@ prim_action(peek).
 prim_action(go(X)) :- loc(X).
 prim_action(A) :- exog_action(A).
 prim_action(step(N)) :- integer(N).   % guarded on its argument
+% A declaration in which the cycle's interrupt falls (test_unknown).
+prim_action(alarm(N)) :-
+    (   nb_current(toy_interrupt_in_declaration, true)
+    ->  throw(indigologd_interrupt(0))
+    ;   integer(N)
+    ).
 
 exog_action(bump).
 exog_action(halt).
 exog_action(abort).
 
 poss(step(_), true).
+poss(alarm(_), true).
 poss(a, true).
 poss(b, true).
 poss(c, true).
