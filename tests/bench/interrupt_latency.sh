@@ -11,7 +11,7 @@ events=${EVENTS:-1000}
 tmp=$(mktemp -d)
 trap 'kill "$pid" 2>/dev/null || true; rm -rf "$tmp"' EXIT
 
-port=$(( 20000 + RANDOM % 20000 ))
+port=$(( 20000 + RANDOM % 12000 ))  # below the ephemeral range (32768-)
 "$daemon" tests/bench/interrupt_domain.pl --exog-port "$port" --trace "$tmp/trace.jsonl" \
   --log-level warn 2>"$tmp/log" &
 pid=$!

@@ -4,11 +4,17 @@
 # `halt` ends the run cleanly.
 source "$(dirname "$0")/../lib/common.sh"
 
-port=$(( 21000 + RANDOM % 20000 ))
 trace="$E2E_TMP/trace.jsonl"
-"$INDIGOLOGD" domains/elevator/elevator.pl --controller 6 --exog-port "$port" --trace "$trace" \
+"$INDIGOLOGD" domains/elevator/elevator.pl --controller 6 --exog-port 0 --trace "$trace" \
   2>"$E2E_TMP/log" &
 pid=$!
+port=""
+for _ in $(seq 100); do
+  port=$(grep -o 'exogenous port listening on 127.0.0.1:[0-9]*' "$E2E_TMP/log" | sed 's/.*://' || true)
+  [ -n "$port" ] && break
+  sleep 0.05
+done
+[ -n "$port" ] || { kill $pid; fail "no exogenous port logged: $(cat "$E2E_TMP/log")"; }
 for _ in $(seq 100); do grep -q '"kind":"system","term":"wait"' "$trace" 2>/dev/null && break; sleep 0.05; done
 grep -q '"kind":"system","term":"wait"' "$trace" || { kill $pid; fail "the agent never waited: $(cat "$E2E_TMP/log")"; }
 reply=$(printf 'on(6).\n' | nc -q 1 127.0.0.1 "$port")

@@ -4,7 +4,7 @@
 # since devices are always given the real address; --em-port wins over both.
 source "$(dirname "$0")/../lib/common.sh"
 
-port=$(( 22000 + RANDOM % 20000 ))
+port=$(( 22000 + RANDOM % 10000 ))  # below the ephemeral range (32768-)
 EM_PORT=$port "$INDIGOLOGD" tests/e2e/em/main_fixed_port.pl --trace "$E2E_TMP/t1" 2>"$E2E_TMP/log1" </dev/null \
   || fail "exit $?: $(cat "$E2E_TMP/log1")"
 grep -q "listening for devices on 127.0.0.1:$port\$" "$E2E_TMP/log1" || fail "not on the application's port: $(grep listening "$E2E_TMP/log1")"

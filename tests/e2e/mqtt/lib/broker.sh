@@ -51,9 +51,24 @@ free_port() {
 # later ones so that a restart is the same broker address), persistent
 # sessions in $WORK/broker/ (as the user running the test: mosquitto
 # started as root would otherwise become the user `mosquitto`, who cannot
-# write there).
+# write there). A port picked here may be taken before mosquitto binds it
+# (tests run in parallel): then another one is picked, on the first start.
 start_broker() {
-    [ -n "$BROKER_PORT" ] || BROKER_PORT=$(free_port)
+    local attempt
+    if [ -n "$BROKER_PORT" ]; then
+        start_broker_on_port || fail "mosquitto exited at start"
+        return 0
+    fi
+    for attempt in 1 2 3 4 5; do
+        BROKER_PORT=$(free_port)
+        start_broker_on_port && return 0
+        echo "mosquitto could not start on $BROKER_PORT (attempt $attempt); another port" >&2
+    done
+    fail "mosquitto did not start on any of 5 ports"
+}
+
+# start_broker_on_port: mosquitto on BROKER_PORT; fails when it exits.
+start_broker_on_port() {
     mkdir -p "$WORK/broker"
     cat >"$WORK/broker/mosquitto.conf" <<CONF
 listener $BROKER_PORT 127.0.0.1
@@ -69,7 +84,7 @@ CONF
     BROKER_PID=$!
     for _ in $(seq 1 100); do
         if mosquitto_pub -h 127.0.0.1 -p "$BROKER_PORT" -t 'e2e/ping' -m ping -q 1 2>/dev/null; then return 0; fi
-        kill -0 "$BROKER_PID" 2>/dev/null || fail "mosquitto exited at start"
+        kill -0 "$BROKER_PID" 2>/dev/null || { wait "$BROKER_PID" 2>/dev/null || true; return 1; }
         sleep 0.1
     done
     fail "mosquitto did not listen on $BROKER_PORT"

@@ -8,20 +8,34 @@ source "$SOURCE_DIR/tests/e2e/exog/lib/port.sh"
 SOAK_DOMAIN=$SOURCE_DIR/tests/bench/soak_domain.pl
 
 # start_quiet DOMAIN [ARGS...]: start_daemon for a quiet log level (the
-# port's number is not logged then): a free port is picked here.
+# port's number is not logged then): a free port is picked here. Another
+# process may take it before the daemon binds it (tests run in parallel,
+# and any client's connection may get it as its local port): then the
+# daemon is started again on another port.
 start_quiet() {
     command -v nc >/dev/null || fail "nc (netcat-openbsd) is not installed"
     [ -x "$INDIGOLOGD" ] || fail "no daemon at $INDIGOLOGD"
-    PORT=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
-    "$INDIGOLOGD" "$@" --exog-port "$PORT" --trace "$WORK/trace.jsonl" \
-        >"$WORK/daemon.out" 2>"$WORK/daemon.err" &
-    DAEMON_PID=$!
-    for _ in $(seq 1 200); do
-        [[ "$(send 'status\n' 2>/dev/null || true)" == "ok status"* ]] && return 0
-        kill -0 "$DAEMON_PID" 2>/dev/null || fail "daemon exited before opening the port"
-        sleep 0.1
+    local attempt
+    for attempt in 1 2 3 4 5; do
+        PORT=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+        "$INDIGOLOGD" "$@" --exog-port "$PORT" --trace "$WORK/trace.jsonl" \
+            >"$WORK/daemon.out" 2>"$WORK/daemon.err" &
+        DAEMON_PID=$!
+        for _ in $(seq 1 200); do
+            [[ "$(send 'status\n' 2>/dev/null || true)" == "ok status"* ]] && return 0
+            kill -0 "$DAEMON_PID" 2>/dev/null || break
+            sleep 0.1
+        done
+        if kill -0 "$DAEMON_PID" 2>/dev/null; then
+            fail "the daemon's port does not answer"
+        fi
+        wait "$DAEMON_PID" 2>/dev/null || true
+        DAEMON_PID=""
+        grep -q "cannot listen on port $PORT.*Address already in use" "$WORK/daemon.err" \
+            || fail "daemon exited before opening the port"
+        echo "port $PORT was taken before the daemon bound it (attempt $attempt); another one" >&2
     done
-    fail "the daemon's port does not answer"
+    fail "no free port for the daemon in 5 attempts"
 }
 
 rss_kb() { awk '/^VmRSS:/ { print $2 }' "/proc/$DAEMON_PID/status"; }
