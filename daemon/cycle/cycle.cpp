@@ -6,6 +6,8 @@
 #include <thread>
 
 #include "cycle/failure_reason.hpp"
+#include "cycle/plain_term.hpp"
+#include "cycle/plain_term_line.hpp"
 #include "em/internal_device.hpp"
 #include "journal/cycle_journal.hpp"
 #include "log/log.hpp"
@@ -22,6 +24,18 @@ using prolog::text_of;
 namespace {
 
 constexpr std::size_t kRecentActions = 10;
+
+// An event's text into its term. Port events come in writeq text, most of
+// it plain (`ping(12)`): read without Prolog's reader, on the path of every
+// event to the agent.
+void put_event_term(const std::string& text, term_t out) {
+    constexpr std::size_t kMaxPlainDepth = 64;
+    if (std::optional<PlainTermLine> plain = PlainTermLine::read(text, kMaxPlainDepth)) {
+        if (put_plain_term(*plain, out)) return;
+        PL_put_variable(out);  // out of stack: the reader reports it
+    }
+    prolog::parse_term(text, out);
+}
 
 // H1 is [A|H]: the step added action A to history H.
 bool added_action(term_t history, term_t next_history, term_t action) {
@@ -247,7 +261,7 @@ bool Cycle::absorb(std::vector<em::ExogEvent> events, bool from_journal) {
         }
         term_t action = PL_new_term_ref();
         try {
-            prolog::parse_term(event.text, action);
+            put_event_term(event.text, action);
         } catch (const PrologError& error) {
             log::warn("cycle") << "dropped exogenous event from " << event.source << ": "
                                << error.what();

@@ -103,6 +103,7 @@ void TraceWriter::record(const std::string& kind, nlohmann::ordered_json fields)
 
 void TraceWriter::append(const char* kind, const std::string& fields) {
     std::function<void()> hook;
+    bool wake_flusher = false;
     {
         std::unique_lock<std::mutex> lock(mutex_);
         if (ended_ || failed_) return;
@@ -131,9 +132,13 @@ void TraceWriter::append(const char* kind, const std::string& fields) {
             write_locked(&hook);
         } else if (was_empty) {
             if (!flusher_.joinable()) flusher_ = std::thread([this] { flusher_loop(); });
-            flusher_wake_.notify_one();
+            wake_flusher = true;
         }
     }
+    // After the unlock: woken under the lock, the flusher would only block
+    // on it again, and the record's writer (the cycle, on its way to an
+    // action) would pay for both.
+    if (wake_flusher) flusher_wake_.notify_one();
     if (hook) hook();
 }
 
