@@ -198,7 +198,10 @@ interrupt_chain([I|Is], E2, E) :-
 % executed_interrupts(Is, Any, E2) is the pconc chain of the interrupts Is
 % before E2, Any the disjunction of their (ground) conditions. When Any is
 % false, none of Is can move and E2 steps; when it holds, the chain itself
-% steps, exactly as it would have.
+% steps, exactly as it would have, and is a group again once the interrupt
+% that fired has done its body (a system interrupt's body is one action):
+% otherwise one halt, pause or debug would leave the rest of the run on
+% the chain.
 trans_c(executed_interrupts(Is, Any, E2), H, E, H1) :-
     (   \+ holds(Any, H)
     ->  trans(E2, H, E3, H1),
@@ -207,8 +210,29 @@ trans_c(executed_interrupts(Is, Any, E2), H, E, H1) :-
         ;   E = executed_interrupts(Is, Any, E3)
         )
     ;   interrupt_chain(Is, E2, Chain),
-        trans(Chain, H, E, H1)
+        trans(Chain, H, E4, H1),
+        (   regrouped(Is, E4, E3)
+        ->  E = executed_interrupts(Is, Any, E3)
+        ;   E = E4
+        )
     ).
+
+%   regrouped(+Is, +Chain, -E2): Chain is the chain of Is before E2, each
+%   interrupt of Is at rest: as written, or as the loop it is after its
+%   body is done ([while(interrupts_running, if(C, E, ?(false)))], which
+%   steps as interrupt(C, E) does).
+regrouped([], E2, E2) :-
+    E2 \== [].
+regrouped([interrupt(C, X)|Is], pconc(Level, Chain), E2) :-
+    at_rest(Level, C, X),
+    regrouped(Is, Chain, E2).
+
+at_rest(interrupt(C0, X0), C, X) :-
+    C0 == C,
+    X0 == X.
+at_rest([while(interrupts_running, if(C0, X0, ?(false)))], C, X) :-
+    C0 == C,
+    X0 == X.
 final_c(executed_interrupts(Is, _, E2), H) :-
     interrupt_chain(Is, E2, Chain),
     final(Chain, H).

@@ -106,10 +106,15 @@ test(interrupts_running_after_stop, [fail]) :-
 % step, whatever was executed, and the group is kept while none fires.
 :- begin_tests(executed_interrupts).
 
-% E with every group written out as the pconc chain it stands for.
+% E with every group written out as the pconc chain it stands for, and
+% every interrupt on a ground condition that has done its body, the loop
+% [while(interrupts_running, if(C, X, ?(false)))], written as the
+% interrupt(C, X) it steps as.
 chained(E, E) :- var(E), !.
 chained(executed_interrupts(Is, _, E2), E) :- !,
     chained(E2, C2), transfinal:interrupt_chain(Is, C2, E0), chained(E0, E).
+chained([while(interrupts_running, if(C, X, ?(false)))], interrupt(C, X1)) :- ground(C), !,
+    chained(X, X1).
 chained(E, C) :- compound(E), !,
     E =.. [F|Args], maplist(chained, Args, Cs), C =.. [F|Cs].
 chained(E, E).
@@ -147,6 +152,19 @@ test(kept_while_none_fires, [true(H1 == [a])]) :-
     group_and_chain([interrupt(true, a)], Group, _),
     once(trans(Group, [], E1, H1)),
     E1 = executed_interrupts(_, _, _).
+% A system interrupt fired: the group is back once its body is done, and
+% the steps that follow are still the chain's.
+test(grouped_again_after_one_fired, [forall(member(A, [halt, abort, pause, reset, debug]))]) :-
+    initializeDB,
+    group_and_chain([interrupt(haveExecuted(c), b), interrupt(true, [a, c])], Group, Chain),
+    once(trans(Group, [A], G1, H1)),
+    once(trans(Chain, [A], C1, H1c)),
+    assertion(H1 == H1c),
+    assertion(G1 = executed_interrupts(_, _, _)),
+    chained(G1, G1c), chained(C1, C1c),
+    assertion(G1c == C1c),
+    forall(member(H, [[c|H1], [a|H1], [debug|H1]]),
+           ( steps(G1, H, S1), steps(C1, H, S2), assertion(S1 == S2) )).
 % The online runs of the interrupts tests above, through the group.
 test(halt_through_the_group, [true(A == [a, exog(halt), halt_exec])]) :-
     online(prioritized_interrupts([interrupt(true, a)]), [exog([1-halt])], A, final).
