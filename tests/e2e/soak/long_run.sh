@@ -7,10 +7,13 @@
 # 30 000 port lines (refused ones and events) run between two rests of the
 # agent; RSS may grow by 16 MB at most (the leak grew it by ~40 MB), the run
 # survives, every event answered `ok` is in the history, and it ends final.
+# Only the second `go` ends the run: a ping that came after the agent had
+# counted to 25 000 used to end its last wait, and the run, in the middle
+# of the flood (seen once under load: 15 490 of 30 001 replies).
 source "$(dirname "$0")/lib/soak.sh"
 
 start_quiet "$SOAK_DOMAIN" --log-level error --exog-rate 0 \
-    --program '[while(count < 5000, tick), wait, while(count < 25000, tick), wait]'
+    --program '[while(count < 5000, tick), while(gos < 1, wait), while(count < 25000, tick), while(gos < 2, wait)]'
 wait_for_wait 5000 120
 rss_before=$(rss_kb)
 
@@ -23,8 +26,19 @@ for i in range(30000):
     out.append("ping" if i % 6 == 5 else refused[i % len(refused)])
 sys.stdout.write("\n".join(out) + "\n")
 PY
-send_file "$WORK/lines" >"$WORK/replies" || fail "the client failed"
-expect_eq "replies" "30001" "$(wc -l <"$WORK/replies" | tr -d ' ')"
+client_status=0
+send_file "$WORK/lines" >"$WORK/replies" || client_status=$?
+replies=$(wc -l <"$WORK/replies" | tr -d ' ')
+if [ "$replies" != 30001 ]; then
+    if ! kill -0 "$DAEMON_PID" 2>/dev/null; then
+        daemon_status=0
+        wait "$DAEMON_PID" || daemon_status=$?
+        DAEMON_PID=""
+        fail "the daemon ended (status $daemon_status) after $replies of 30001 replies"
+    fi
+    fail "replies: expected [30001], got [$replies] (nc status $client_status); the last: $(tail -n 2 "$WORK/replies" | tr '\n' '|')"
+fi
+[ "$client_status" = 0 ] || fail "the client failed (status $client_status)"
 expect_eq "events accepted" "5001" "$(grep -c '^ok ' "$WORK/replies")"
 kill -0 "$DAEMON_PID" 2>/dev/null || fail "daemon died"
 
