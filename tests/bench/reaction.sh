@@ -46,7 +46,7 @@ def pick(values, q):
 first_action = []
 for mode in modes:
     stamps = os.path.join(tmp, mode + ".stamps")
-    port = 20000 + random.randrange(20000)
+    port = 20000 + random.randrange(12000)  # below the ephemeral range (32768-)
     if mode == "relay":
         cmd = [relay, str(port), stamps]
     else:
