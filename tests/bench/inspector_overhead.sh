@@ -20,7 +20,9 @@ daemon, domain, n = os.environ["INDIGOLOGD"], os.environ["SOURCE_DIR"] + "/tests
 
 def cpu_of(actions, mode):
     """CPU seconds of one daemon run of `actions` ticks (waits for `go` first)."""
-    args = [daemon, domain, "--log-level", "info", "--program", f"[wait, while(count < {actions}, tick)]"]
+    # Until a go, not for the next event: the go may come before the first
+    # step (a loaded machine), and a plain wait would then wait for ever.
+    args = [daemon, domain, "--log-level", "info", "--program", f"[while(gos < 1, wait), while(count < {actions}, tick)]"]
     args += ["--exog-port", "0"] if mode == "off" else ["--http-port", "0"]
     if os.environ.get("INSPECTOR_BENCH_TRACE"):
         args += ["--trace", "/dev/null"]
